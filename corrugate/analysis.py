@@ -1,0 +1,102 @@
+"""Analysis of rail surfaces and load histories: depth, wear, drift and spectral peaks.
+
+Conventions
+-----------
+- Profiles are rail-surface depths (positive = dip) on the rail grid (ny, n), x along the rail in the
+  rolling direction (+x). Metrics use the centre line (the running line, see corrugate.passage) over
+  the *interior*: the cells every element of the contact grid passes over (cells nx-1 .. n-nx), away
+  from the end effects of the first and last contact positions.
+- Peak-to-trough depth (Fig. 9): max - min of the centre-line profile after removing its mean over the
+  interior (the constant wear).
+- Drift: the shift d [m] that best maps the profile before onto the profile after, after(x) ~
+  before(x - d), found from the peak of their cross-correlation (means removed) with a parabolic
+  sub-cell refinement and |d| limited to max_lag_m (half a wavelength for a periodic profile, which
+  is otherwise ambiguous). d > 0: the profile moved in the rolling direction (+x).
+- Spectral peaks: local maxima of an amplitude spectrum (the zero-frequency bin excluded), strongest first.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .passage import centre_line
+
+
+def interior_slice(n_rail: int, nx: int) -> slice:
+    """Cells passed by all nx elements of the contact grid."""
+    if n_rail - nx < nx - 1:
+        return slice(0, n_rail)
+    return slice(nx - 1, n_rail - nx + 1)
+
+
+def peak_to_trough_m(surface: np.ndarray, nx: int) -> float:
+    """Peak-to-trough depth of the centre line over the interior, constant wear removed."""
+    line = centre_line(np.asarray(surface))[interior_slice(surface.shape[1], nx)]
+    line = line - line.mean()
+    return float(line.max() - line.min())
+
+
+def mean_wear_m(wear: np.ndarray, nx: int) -> float:
+    """Mean wear depth on the centre line over the interior."""
+    return float(centre_line(np.asarray(wear))[interior_slice(wear.shape[1], nx)].mean())
+
+
+def undulation(profile: np.ndarray) -> np.ndarray:
+    """A 1-D profile with its mean removed."""
+    profile = np.asarray(profile, dtype=float)
+    return profile - profile.mean()
+
+
+def drift_m(before: np.ndarray, after: np.ndarray, dx: float, max_lag_m: float) -> float:
+    """Shift of `after` relative to `before` [m], positive in +x (see the module docstring)."""
+    a = undulation(before)
+    b = undulation(after)
+    n = a.size
+    max_lag = max(1, int(np.floor(max_lag_m / dx)))
+    lags = np.arange(-max_lag, max_lag + 1)
+    corr = np.empty(lags.size)
+    for i, lag in enumerate(lags):
+        # after(x) ~ before(x - lag dx): compare b[j] with a[j - lag]
+        if lag >= 0:
+            corr[i] = np.dot(b[lag:], a[:n - lag]) / (n - lag)
+        else:
+            corr[i] = np.dot(b[:n + lag], a[-lag:]) / (n + lag)
+    i = int(np.argmax(corr))
+    shift = float(lags[i])
+    if 0 < i < lags.size - 1:
+        c0, c1, c2 = corr[i - 1], corr[i], corr[i + 1]
+        denominator = c0 - 2.0 * c1 + c2
+        if denominator < 0.0:
+            shift += 0.5 * (c0 - c2) / denominator
+    return shift * dx
+
+
+def surface_drift_m(initial: np.ndarray, surface: np.ndarray, nx: int, dx: float, max_lag_m: float) -> float:
+    """Drift of the centre-line undulation of `surface` relative to `initial`, over the interior."""
+    sl = interior_slice(initial.shape[1], nx)
+    return drift_m(centre_line(initial)[sl], centre_line(surface)[sl], dx, max_lag_m)
+
+
+def spectrum_peaks(frequency_Hz: np.ndarray, amplitude: np.ndarray, n: int = 5) -> list[float]:
+    """Frequencies [Hz] of the n largest local maxima of the amplitude spectrum, strongest first."""
+    f = np.asarray(frequency_Hz, dtype=float)
+    a = np.asarray(amplitude, dtype=float)
+    if a.size < 3:
+        return []
+    inner = np.arange(1, a.size - 1)
+    is_peak = (a[inner] > a[inner - 1]) & (a[inner] >= a[inner + 1]) & (f[inner] > 0)
+    peaks = inner[is_peak]
+    order = peaks[np.argsort(-a[peaks], kind="stable")]
+    return [float(f[i]) for i in order[:n]]
+
+
+def linear_spectrum(signal: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """Single-sided amplitude spectrum: |FFT| * 2 / N (a sine of amplitude A gives A at its bin);
+    mean not removed (the zero bin is the mean). Used when the dynamics module offers none."""
+    x = np.asarray(signal, dtype=float)
+    n = x.size
+    amp = np.abs(np.fft.rfft(x)) * 2.0 / n
+    amp[0] /= 2.0
+    if n % 2 == 0:
+        amp[-1] /= 2.0
+    return np.fft.rfftfreq(n, dt_s), amp

@@ -1,0 +1,433 @@
+"""Scenario files: pydantic models of a corrugation scenario (YAML), validated, with the paper's defaults.
+
+A scenario states only what differs from Jin, Wen, Wang et al. (2005): every default below is the
+paper's value (or, where the paper is silent, the project's documented reading, see the notes in each
+field's description). Units sit in the key names (`_m`, `_N`, `_Hz`, `_km_per_h`, ...); everything is SI
+inside except where a key says otherwise. Unknown keys are rejected (`extra="forbid"`).
+
+Errors are turned into one line naming the dotted field path (`corrugate.errors.InputError`).
+
+Example (the smoke scenario, configs/smoke.yaml)::
+
+    name: smoke
+    passages: 2
+    rail: {analysed_length_m: 0.25, run_in_length_m: 0.3}
+    irregularities:
+      - {kind: periodic, wavelength_m: 0.08192}
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from pathlib import Path
+from typing import Annotated, Literal, Optional, Union
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from .errors import InputError, from_validation_error
+
+#: Eq. (2): creepages of wheel 1 and wheel 2 (spin converted from 1/mm to 1/m).
+PAPER_CREEPAGES = {
+    1: {"longitudinal": -0.002541, "lateral": -0.001742, "spin_per_m": -0.124},
+    2: {"longitudinal": 0.0035, "lateral": -0.001743, "spin_per_m": 0.117},
+}
+#: Contact angles that make Eq. (1) reproduce Eq. (2) (paper notes; the paper's profile calculation is not shown).
+PAPER_CONTACT_ANGLE_DEG = {1: 3.03, 2: 2.86}
+#: Rolling radii r_i that, with l0/R0 = 1.25e-3, make Eq. (1) give the longitudinal creepages of Eq. (2).
+PAPER_ROLLING_RADIUS_M = {1: 0.420542, 2: 0.419055}
+#: W0/2 of Eq. (5): half of the 21 000 kg axle load.
+PAPER_STATIC_WHEEL_LOAD_N = 21000.0 * 9.8 / 2.0
+
+#: Fig. 17 (50 trains a day in nine 2.5 km/h classes from 70 to 90 km/h). The figure's bar heights are
+#: not given in the text; these counts are the project's reading: an approximately normal distribution
+#: about 80 km/h summing to 50.
+FIG17_SPEEDS_KM_PER_H = [70.0, 72.5, 75.0, 77.5, 80.0, 82.5, 85.0, 87.5, 90.0]
+FIG17_COUNTS = [1, 3, 6, 9, 12, 9, 6, 3, 1]
+
+PositiveFloat = Annotated[float, Field(gt=0)]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", validate_default=True)
+
+
+class TrafficClass(_Model):
+    speed_km_per_h: PositiveFloat
+    count: Annotated[int, Field(gt=0)]
+
+
+class Traffic(_Model):
+    """A traffic mix: speeds with counts, run in the stated order or shuffled with a seed.
+
+    `preset: jin2005_fig17` is the Fig. 17 mix. When more passages are asked for than the mix holds,
+    the same sequence repeats.
+    """
+
+    preset: Optional[Literal["jin2005_fig17"]] = None
+    classes: Optional[list[TrafficClass]] = None
+    order: Literal["stated", "shuffled"] = "stated"
+    seed: int = 0
+
+    @model_validator(mode="after")
+    def _one_source(self):
+        if (self.preset is None) == (self.classes is None):
+            raise ValueError("give exactly one of preset or classes")
+        if self.classes is not None and len(self.classes) == 0:
+            raise ValueError("classes must not be empty")
+        return self
+
+    def speeds_m_per_s(self) -> list[float]:
+        """One speed per passage of the mix, in order (shuffled with numpy's default_rng(seed))."""
+        if self.preset == "jin2005_fig17":
+            pairs = list(zip(FIG17_SPEEDS_KM_PER_H, FIG17_COUNTS))
+        else:
+            pairs = [(c.speed_km_per_h, c.count) for c in self.classes]
+        speeds = [kmh / 3.6 for kmh, count in pairs for _ in range(count)]
+        if self.order == "shuffled":
+            import numpy as np
+
+            rng = np.random.default_rng(self.seed)
+            speeds = [speeds[i] for i in rng.permutation(len(speeds))]
+        return speeds
+
+
+class Speed(_Model):
+    """Constant speed (default 22.222 m/s, 80 km/h) or a traffic mix."""
+
+    constant_m_per_s: Optional[PositiveFloat] = None
+    traffic: Optional[Traffic] = None
+
+    @model_validator(mode="after")
+    def _one_source(self):
+        if self.constant_m_per_s is not None and self.traffic is not None:
+            raise ValueError("give constant_m_per_s or traffic, not both")
+        if self.constant_m_per_s is None and self.traffic is None:
+            self.constant_m_per_s = 22.222
+        return self
+
+    def schedule(self, passages: int) -> list[float]:
+        """The speed of each passage k = 1..passages [m/s]."""
+        if self.traffic is None:
+            return [float(self.constant_m_per_s)] * passages
+        mix = self.traffic.speeds_m_per_s()
+        return [mix[k % len(mix)] for k in range(passages)]
+
+
+class Rail(_Model):
+    """The analysed piece of rail: which rail (wheel 1 or 2 of Eq. 2), its length, the run-in before it.
+
+    The rail-surface grid is as wide as the contact grid and as long as the analysed length, in cells
+    of the contact element size (paper Sec. 4.2: 21 x 2500 cells of 0.8 mm, i.e. 2 m).
+    """
+
+    wheel: Literal[1, 2] = 1
+    analysed_length_m: PositiveFloat = 2.0
+    run_in_length_m: Annotated[float, Field(ge=0)] = 1.0
+
+
+class Contact(_Model):
+    """The contact grid (Sec. 3.1), the material (Sec. 3.2), friction (Eq. 4) and the gap curvatures."""
+
+    elements_x: Annotated[int, Field(ge=3)] = 21
+    elements_y: Annotated[int, Field(ge=3)] = 21
+    element_length_m: PositiveFloat = 0.8e-3
+    element_width_m: PositiveFloat = 0.8e-3
+    friction: PositiveFloat = 0.3
+    shear_modulus_Pa: PositiveFloat = 7.8125e10
+    poisson: Annotated[float, Field(gt=-1.0, lt=0.5)] = 0.3
+    wheel_radius_m: PositiveFloat = Field(0.42, description="longitudinal radius: A = 1/(2 r)")
+    rail_crown_radius_m: PositiveFloat = Field(0.30, description="lateral radius: B = 1/(2 R)")
+    solver: Literal["fast", "clarabel"] = "fast"
+
+
+class Eq1Inputs(_Model):
+    """Inputs of Eq. (1); defaults give Eq. (2) for the chosen wheel (paper notes)."""
+
+    rolling_radius_m: Optional[PositiveFloat] = None
+    nominal_radius_m: PositiveFloat = 0.42
+    yaw_deg: float = 0.1
+    roll_angle_deg: float = 0.0
+    contact_angle_deg: Optional[float] = None
+    half_distance_l0_m: PositiveFloat = 0.75
+    curve_radius_m: PositiveFloat = 600.0
+
+
+class CreepageSettings(_Model):
+    """Creepages: Eq. (2) for the chosen wheel by default; any component may be stated, or all computed
+    from Eq. (1) inputs (`from_eq1`). `contact_angle_deg` (Eq. 5, P cos delta) defaults per wheel."""
+
+    longitudinal: Optional[float] = None
+    lateral: Optional[float] = None
+    spin_per_m: Optional[float] = None
+    from_eq1: Optional[Eq1Inputs] = None
+    contact_angle_deg: Optional[Annotated[float, Field(ge=0, lt=90)]] = None
+
+    @model_validator(mode="after")
+    def _no_mix(self):
+        if self.from_eq1 is not None and any(
+            v is not None for v in (self.longitudinal, self.lateral, self.spin_per_m)
+        ):
+            raise ValueError("give creepage components or from_eq1, not both")
+        return self
+
+
+class Wear(_Model):
+    """Eqs. (7-10). `scale`: one simulated passage stands for `scale` real ones (default 1, recorded)."""
+
+    coefficient_kg_per_N_m: PositiveFloat = 1.0e-9
+    density_kg_per_m3: PositiveFloat = 7.8e3
+    scale: PositiveFloat = 1.0
+
+
+class PrescribedLoad(_Model):
+    """Eq. (18): P = P0 [1 + amplitude_ratio sin(2 pi f t)] (the test rig of Sec. 3.4)."""
+
+    amplitude_ratio: Annotated[float, Field(ge=0)] = 0.05
+    frequency_Hz: Annotated[float, Field(ge=0)] = 550.0
+
+
+class CreepageOscillation(_Model):
+    """Eq. (19): lateral creepage eta0 [1 + amplitude_ratio sin(2 pi f t)]."""
+
+    amplitude_ratio: Annotated[float, Field(ge=0)] = 0.1
+    frequency_Hz: Annotated[float, Field(ge=0)] = 1740.0
+
+
+class Dynamics(_Model):
+    """Where the load comes from: the vehicle-track model (Sec. 3.3) or the prescribed rig load (Eq. 18)."""
+
+    model: Literal["track", "prescribed"] = "track"
+    parameter_set: str = "jin2005"
+    overrides: dict[str, Union[float, int, str, list[float]]] = {}
+    static_wheel_load_N: Optional[PositiveFloat] = None
+    prescribed_load: PrescribedLoad = PrescribedLoad()
+    lateral_creepage_oscillation: Optional[CreepageOscillation] = None
+    solve_contact: bool = Field(
+        True, description="false: dynamics only (load history and spectrum, no wear), e.g. the impulse test"
+    )
+
+
+class Periodic(_Model):
+    """Eq. (20): w30 = b0 [1 - cos(2 pi x1'/l1)] [1 - cos(2 pi x2'/l2)].
+
+    x1' is the distance along the analysed rail from `start_m`. The paper measures x2' so that
+    |x2'| <= l2; the project reads x2' from the edge of a band of width l2 centred on the contact
+    (`lateral_origin: band_edge`, x2' = y + l2/2, zero outside the band), which puts the deepest dip on
+    the running line. `contact_centre` takes x2' = y literally (zero on the running line).
+    """
+
+    kind: Literal["periodic"]
+    wavelength_m: PositiveFloat = 0.08192
+    width_m: PositiveFloat = 0.028
+    amplitude_m: Annotated[float, Field(ge=0)] = 0.0005e-3
+    start_m: float = 0.0
+    lateral_origin: Literal["band_edge", "contact_centre"] = "band_edge"
+
+
+class Roughness(_Model):
+    """Eq. (21): the paper's linear congruential generator, reproduced exactly, scaled to a peak-to-valley
+    height (paper: 0.005 mm). `seed` is R0 (paper: 1)."""
+
+    kind: Literal["roughness"]
+    peak_to_valley_m: Annotated[float, Field(ge=0)] = 0.005e-3
+    seed: Annotated[int, Field(ge=1)] = 1
+    recycle_after: Annotated[int, Field(ge=1)] = 50000
+
+
+class Scratch(_Model):
+    """A half-sine dip across the whole width (Sec. 3.3: 30 mm long, 0.01 mm deep)."""
+
+    kind: Literal["scratch"]
+    length_m: PositiveFloat = 0.03
+    depth_m: float = 0.01e-3
+    start_m: Optional[float] = Field(None, description="default: the middle of the analysed length")
+
+
+class Measured(_Model):
+    """A measured profile: CSV with a header `x_m,depth_m` (or `x_mm,depth_mm`), interpolated onto the
+    cell centres and applied across the width; or NPY in metres, 1-D (one value per cell along the
+    rail) or 2-D (cells across by cells along). A relative path is taken from the scenario file's folder."""
+
+    kind: Literal["measured"]
+    file: str
+    scale: float = 1.0
+
+
+class SleeperFlexibility(_Model):
+    """FL* of Eqs. (22-23), seen by the dynamics only, with the optional modulation of Eq. (24) given by
+    a wavelength lambda0 or a frequency f (lambda0 = v / f)."""
+
+    kind: Literal["sleeper_flexibility"]
+    pinned_pinned_wavelength_m: Optional[PositiveFloat] = None
+    pinned_pinned_frequency_Hz: Optional[PositiveFloat] = None
+
+    @model_validator(mode="after")
+    def _one(self):
+        if self.pinned_pinned_wavelength_m is not None and self.pinned_pinned_frequency_Hz is not None:
+            raise ValueError("give pinned_pinned_wavelength_m or pinned_pinned_frequency_Hz, not both")
+        return self
+
+
+Irregularity = Annotated[
+    Union[Periodic, Roughness, Scratch, Measured, SleeperFlexibility], Field(discriminator="kind")
+]
+
+
+class Scenario(_Model):
+    """One corrugation scenario: K passages of a wheel over a piece of rail (paper Secs. 3 and 4)."""
+
+    name: Optional[str] = None
+    description: str = ""
+    passages: Annotated[int, Field(gt=0)] = 1
+    speed: Speed = Speed()
+    rail: Rail = Rail()
+    contact: Contact = Contact()
+    creepage: CreepageSettings = CreepageSettings()
+    wear: Wear = Wear()
+    dynamics: Dynamics = Dynamics()
+    irregularities: list[Irregularity] = []
+
+    # Set by load_scenario (not part of the YAML): the folder relative paths are taken from.
+    _base_dir: Path = Path(".")
+
+    # --- derived quantities -------------------------------------------------------------------
+    @property
+    def n_rail_cells(self) -> int:
+        return int(round(self.rail.analysed_length_m / self.contact.element_length_m))
+
+    def contact_angle_rad(self) -> float:
+        deg = self.creepage.contact_angle_deg
+        if deg is None and self.creepage.from_eq1 is not None:
+            deg = self.creepage.from_eq1.contact_angle_deg
+        if deg is None:
+            deg = PAPER_CONTACT_ANGLE_DEG[self.rail.wheel]
+        return math.radians(deg)
+
+    def canonical(self) -> dict:
+        """The whole scenario with all defaults filled in (JSON types)."""
+        return self.model_dump(mode="json")
+
+    def to_yaml(self) -> str:
+        import yaml
+
+        return yaml.safe_dump(self.canonical(), sort_keys=False)
+
+    def sha256(self) -> str:
+        """Hash of the scenario's physics: everything except the number of passages (so that a run
+        can be extended with --resume --passages N), the name and the description; a measured
+        profile's file contents are included."""
+        data = self.canonical()
+        for key in ("passages", "name", "description"):
+            data.pop(key, None)
+        text = json.dumps(data, sort_keys=True, separators=(",", ":"))
+        extra = "".join(self._measured_file_hashes())
+        return hashlib.sha256((text + extra).encode()).hexdigest()
+
+    def _measured_file_hashes(self) -> list[str]:
+        out = []
+        for item in self.irregularities:
+            if isinstance(item, Measured):
+                path = self.resolve(item.file)
+                if path.is_file():
+                    out.append(hashlib.sha256(path.read_bytes()).hexdigest())
+        return out
+
+    def resolve(self, path: str) -> Path:
+        p = Path(path)
+        return p if p.is_absolute() else self._base_dir / p
+
+
+def check_consistency(scenario: Scenario) -> None:
+    """Cross-field checks pydantic's per-field validation cannot name; raise InputError naming the field."""
+    dx = scenario.contact.element_length_m
+    dy = scenario.contact.element_width_m
+    nx = scenario.contact.elements_x
+    if scenario.n_rail_cells < nx:
+        raise InputError(
+            "rail.analysed_length_m",
+            f"{scenario.rail.analysed_length_m} m is shorter than the contact grid "
+            f"({nx} x {dx} m = {nx * dx:g} m)",
+        )
+    if abs(scenario.n_rail_cells * dx - scenario.rail.analysed_length_m) > 1e-6 * dx + 1e-12:
+        raise InputError(
+            "rail.analysed_length_m",
+            f"must be a whole number of elements of {dx:g} m (got {scenario.rail.analysed_length_m})",
+        )
+    for i, item in enumerate(scenario.irregularities):
+        where = f"irregularities.{i}"
+        if isinstance(item, Periodic):
+            if item.wavelength_m < 2 * dx:
+                raise InputError(
+                    f"{where}.wavelength_m",
+                    f"{item.wavelength_m:g} m is shorter than two elements ({2 * dx:g} m)",
+                )
+            if item.width_m < 2 * dy:
+                raise InputError(
+                    f"{where}.width_m", f"{item.width_m:g} m is narrower than two elements ({2 * dy:g} m)"
+                )
+        elif isinstance(item, Scratch):
+            if item.length_m < 2 * dx:
+                raise InputError(
+                    f"{where}.length_m", f"{item.length_m:g} m is shorter than two elements ({2 * dx:g} m)"
+                )
+        elif isinstance(item, SleeperFlexibility):
+            if item.pinned_pinned_wavelength_m is not None and item.pinned_pinned_wavelength_m < 2 * dx:
+                raise InputError(
+                    f"{where}.pinned_pinned_wavelength_m",
+                    f"{item.pinned_pinned_wavelength_m:g} m is shorter than two elements ({2 * dx:g} m)",
+                )
+            if item.pinned_pinned_frequency_Hz is not None:
+                for speed in set(scenario.speed.schedule(scenario.passages)):
+                    if speed / item.pinned_pinned_frequency_Hz < 2 * dx:
+                        raise InputError(
+                            f"{where}.pinned_pinned_frequency_Hz",
+                            f"wavelength v/f = {speed / item.pinned_pinned_frequency_Hz:g} m at "
+                            f"{speed:g} m/s is shorter than two elements ({2 * dx:g} m)",
+                        )
+        elif isinstance(item, Measured):
+            path = scenario.resolve(item.file)
+            if not path.is_file():
+                raise InputError(f"{where}.file", f"no such file: {path}")
+            if path.suffix.lower() not in (".csv", ".npy"):
+                raise InputError(f"{where}.file", f"expected a .csv or .npy file (got {path.name})")
+
+
+def scenario_from_dict(data: object, source: str = "", base_dir: Path | None = None) -> Scenario:
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise InputError(source or "scenario", f"expected a mapping of keys to values (got {type(data).__name__})")
+    try:
+        scenario = Scenario.model_validate(data)
+    except ValidationError as error:
+        raise from_validation_error(error, source) from None
+    if base_dir is not None:
+        scenario._base_dir = base_dir
+    check_consistency(scenario)
+    return scenario
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario YAML file; InputError (one line, naming the field) if it is bad."""
+    import yaml
+
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(str(path), "no such scenario file")
+    try:
+        text = path.read_text()
+        data = yaml.safe_load(text)
+    except (yaml.YAMLError, UnicodeDecodeError) as error:
+        first = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        raise InputError(str(path), f"not a YAML file ({first})") from None
+    scenario = scenario_from_dict(data, source="", base_dir=path.resolve().parent)
+    if scenario.name is None:
+        scenario.name = path.stem
+    return scenario
+
+
+def json_schema() -> dict:
+    """The JSON Schema of a scenario file (for editors)."""
+    return Scenario.model_json_schema()

@@ -1,0 +1,289 @@
+"""The passage loop: passages k = 1..K, each over the rail left by those before (paper Sec. 4).
+
+This is the only module that knows the order of things: scenario -> initial surface, speed schedule,
+dynamics parameters, contact solver -> for each passage: loads, contact, wear (corrugate.passage) ->
+per-passage metrics (corrugate.analysis) -> the results file (corrugate.store), passage by passage.
+
+Speeds: constant, or a traffic mix in stated or seeded-shuffled order (corrugate.config.Traffic); the
+schedule is a pure function of the scenario, so a resumed run continues it exactly. Wear scale: one
+simulated passage stands for `wear.scale` real ones (recorded at the root of the results file).
+
+Dynamics placement: the analysed rail starts above a sleeper near the middle of the dynamics model's
+rail (x_dyn = x + dynamics_offset_m, recorded), with the run-in before it.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Callable, Optional
+
+import numpy as np
+
+from .errors import InputError
+
+
+class Progress:
+    """Progress callbacks; the CLI shows them with rich. All methods may be left as they are."""
+
+    def run_started(self, first_passage: int, passages: int) -> None: ...
+
+    def passage_started(self, k: int, passages: int, speed_m_per_s: float, n_steps: int) -> None: ...
+
+    def step(self, s: int, n_steps: int) -> None: ...
+
+    def passage_finished(self, k: int, metrics: dict) -> None: ...
+
+
+def _git_revision() -> str:
+    here = Path(__file__).resolve().parent
+    try:
+        rev = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=5)
+        if rev.returncode != 0:
+            return ""
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
+                               capture_output=True, text=True, timeout=5)
+        return rev.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
+def package_versions() -> dict:
+    from importlib import metadata
+
+    out = {"python": sys.version.split()[0]}
+    for name in ("numpy", "scipy", "h5py", "pydantic", "numba", "cvxpy", "clarabel", "typer", "rich", "pyyaml"):
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            pass
+    return out
+
+
+@dataclass
+class Prepared:
+    """A scenario turned into arrays and objects, before any output is written."""
+
+    scenario: object
+    setup: object                  # corrugate.passage.PassageSetup
+    initial_surface: np.ndarray
+    speeds: list
+    x: np.ndarray
+    y: np.ndarray
+    n_steps: int
+
+
+def prepare(scenario, solver: Optional[str] = None, passages: Optional[int] = None) -> Prepared:
+    """Validate what depends on other modules and build everything a run needs (no files written)."""
+    from .contact import ContactGrid, Creepage, Material, make_solver, quadratic_gap
+    from .geometry import scenario_creepages
+    from .irregularities import cell_centres, initial_surface, lateral_centres, track_flexibility
+    from .passage import PassageSetup, contact_steps
+    from .wear import depth_per_work
+
+    if passages is not None:
+        if passages < 1:
+            raise InputError("--passages", f"must be at least 1 (got {passages})")
+        scenario = scenario.model_copy(update={"passages": passages})
+    if solver is not None:
+        if solver not in ("fast", "clarabel"):
+            raise InputError("--solver", f"must be fast or clarabel (got {solver!r})")
+        scenario = scenario.model_copy(update={"contact": scenario.contact.model_copy(update={"solver": solver})})
+    c = scenario.contact
+    grid = ContactGrid(nx=c.elements_x, ny=c.elements_y, dx=c.element_length_m, dy=c.element_width_m)
+    material = Material(shear_modulus=c.shear_modulus_Pa, poisson=c.poisson)
+    creep = scenario_creepages(scenario)
+    creepage = Creepage(longitudinal=creep.longitudinal, lateral=creep.lateral, spin=creep.spin_per_m)
+    gap = quadratic_gap(grid, 1.0 / (2.0 * c.wheel_radius_m), 1.0 / (2.0 * c.rail_crown_radius_m))
+    surface = initial_surface(scenario)
+    speeds = scenario.speed.schedule(scenario.passages)
+    d = scenario.dynamics
+    params = None
+    offset = 0.0
+    if d.static_wheel_load_N is not None:
+        overrides = {"static_wheel_load_N": d.static_wheel_load_N, **d.overrides}
+    else:
+        overrides = dict(d.overrides)
+    if d.model == "track":
+        from .dynamics import load_parameter_set
+
+        try:
+            params = load_parameter_set(d.parameter_set, overrides=overrides)
+        except InputError as error:
+            raise InputError(f"dynamics.{error.field}", error.problem) from None
+        static = float(params.static_wheel_load_N)
+        span = scenario.rail.run_in_length_m + scenario.rail.analysed_length_m
+        start = 0.5 * (params.rail_length_m - span) + scenario.rail.run_in_length_m
+        pitch = params.sleeper_pitch_m
+        first = params.first_sleeper_position_m
+        offset = first + pitch * max(0, math.floor((start - first) / pitch))
+        if offset - scenario.rail.run_in_length_m < 0 or offset + scenario.rail.analysed_length_m > params.rail_length_m:
+            raise InputError("rail.analysed_length_m",
+                             f"run-in plus analysed length ({span:g} m) does not fit on the dynamics model's "
+                             f"rail ({params.rail_length_m:g} m)")
+    else:
+        static = float(d.static_wheel_load_N) if d.static_wheel_load_N is not None else 102900.0
+    flexibility = None
+    if params is not None and any(it.kind == "sleeper_flexibility" for it in scenario.irregularities):
+        cache: dict = {}
+
+        def flexibility(speed, _params=params, _static=static):
+            if speed not in cache:
+                cache[speed] = track_flexibility(scenario, _params, speed, _static)
+            return cache[speed]
+    solver_obj = make_solver(c.solver, grid, material, friction=c.friction) if d.solve_contact else None
+    setup = PassageSetup(
+        grid=grid, solver=solver_obj, creepage=creepage, geometry_gap_m=gap,
+        contact_angle_rad=scenario.contact_angle_rad(),
+        run_in_steps=int(round(scenario.rail.run_in_length_m / c.element_length_m)),
+        wear_depth_per_work=depth_per_work(scenario.wear.coefficient_kg_per_N_m, scenario.wear.density_kg_per_m3,
+                                           scenario.wear.scale),
+        static_load_N=static, dynamics_model=d.model, dynamics_params=params, dynamics_offset_m=offset,
+        prescribed_amplitude_ratio=d.prescribed_load.amplitude_ratio,
+        prescribed_frequency_Hz=d.prescribed_load.frequency_Hz,
+        lateral_oscillation=(None if d.lateral_creepage_oscillation is None else
+                             (d.lateral_creepage_oscillation.amplitude_ratio,
+                              d.lateral_creepage_oscillation.frequency_Hz)),
+        flexibility=flexibility, solve_contact=d.solve_contact,
+    )
+    n = surface.shape[1]
+    return Prepared(scenario=scenario, setup=setup, initial_surface=surface, speeds=speeds,
+                    x=cell_centres(n, c.element_length_m), y=lateral_centres(c.elements_y, c.element_width_m),
+                    n_steps=contact_steps(n, c.elements_x))
+
+
+def delta_load_spectrum(delta_load_N: np.ndarray, dt_s: float):
+    """The linear spectrum of Delta P, from the dynamics module (its scaling) when available."""
+    try:
+        from .dynamics import linear_spectrum
+    except ImportError:
+        from .analysis import linear_spectrum
+    f, a = linear_spectrum(delta_load_N, dt_s)
+    return np.asarray(f, dtype=float), np.asarray(a, dtype=float)
+
+
+def passage_metrics(result, surface_after: np.ndarray, nx: int, cell_area_m2: float) -> dict:
+    from .analysis import mean_wear_m, peak_to_trough_m
+
+    return {
+        "speed_m_per_s": result.speed_m_per_s,
+        "static_load_N": result.static_load_N,
+        "peak_to_trough_m": peak_to_trough_m(surface_after, nx),
+        "mean_wear_m": mean_wear_m(result.wear_m, nx),
+        "frictional_work_J": result.frictional_work_J,
+        "wear_volume_m3": float(result.wear_m.sum() * cell_area_m2),
+    }
+
+
+def check_output_path(output: Path) -> Path:
+    output = Path(output)
+    if output.suffix == "":
+        output = output.with_suffix(".h5")
+    if not output.parent.exists() or not output.parent.is_dir():
+        raise InputError("output", f"directory {output.parent} does not exist")
+    if output.is_dir():
+        raise InputError("output", f"{output} is a directory")
+    return output
+
+
+def run(scenario, output: str | Path | None = None, *, passages: Optional[int] = None,
+        solver: Optional[str] = None, resume: bool = False, overwrite: bool = False,
+        progress: Optional[Progress] = None, command_line: Optional[str] = None,
+        stop_after: Optional[int] = None) -> Path:
+    """Run a scenario into an HDF5 results file and return its path.
+
+    `output` defaults to runs/<scenario name>.h5 (runs/ is created if needed). With resume=True the
+    run continues after the last complete passage of the file (refused if the scenario differs).
+    `stop_after` ends the run after that many passages in this call (for tests); the file then stays
+    partial and can be resumed."""
+    from . import __version__
+    from .passage import run_passage
+    from .store import ResultsWriter, partial_path
+
+    progress = progress or Progress()
+    if isinstance(scenario, (str, Path)):
+        from .config import load_scenario
+
+        scenario = load_scenario(scenario)
+    if output is None:
+        runs = Path("runs")
+        runs.mkdir(exist_ok=True)
+        output = runs / f"{scenario.name or 'scenario'}.h5"
+    output = check_output_path(Path(output))
+    part = partial_path(output)
+    if not resume:
+        existing = [p for p in (output, part) if p.exists()]
+        if existing and not overwrite:
+            raise InputError("output", f"{existing[0]} exists; use --resume to continue it or --overwrite")
+    prepared = prepare(scenario, solver=solver, passages=passages)
+    scenario = prepared.scenario
+    setup = prepared.setup
+    digest = scenario.sha256()
+    K = scenario.passages
+    if resume:
+        writer, first, surface = ResultsWriter.resume(output, digest)
+        fresh = False
+    else:
+        for p in (output, part):
+            if p.exists():
+                p.unlink()
+        probe_f, probe_a = delta_load_spectrum(np.zeros(prepared.n_steps), 1.0)
+        attrs = {
+            "corrugate_version": __version__,
+            "git_revision": _git_revision(),
+            "scenario_name": scenario.name or "",
+            "scenario_yaml": scenario.to_yaml(),
+            "scenario_sha256": digest,
+            "solver_backend": scenario.contact.solver if setup.solve_contact else "none (dynamics only)",
+            "dynamics_model": scenario.dynamics.model,
+            "package_versions": json.dumps(package_versions()),
+            "command_line": command_line if command_line is not None else " ".join(sys.argv),
+            "created_utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+            "wear_scale": float(scenario.wear.scale),
+            "wheel": int(scenario.rail.wheel),
+            "contact_angle_rad": float(setup.contact_angle_rad),
+            "creepage": json.dumps({"longitudinal": setup.creepage.longitudinal, "lateral": setup.creepage.lateral,
+                                    "spin_per_m": setup.creepage.spin}),
+            "elements_x": int(setup.grid.nx),
+            "run_in_length_m": float(scenario.rail.run_in_length_m),
+            "dynamics_offset_m": float(setup.dynamics_offset_m),
+            "passages_requested": int(K),
+        }
+        writer = ResultsWriter.create(output, x=prepared.x, y=prepared.y, n_steps=prepared.n_steps,
+                                      n_frequency=probe_f.size, initial_surface=prepared.initial_surface,
+                                      attrs=attrs)
+        first, surface = 0, prepared.initial_surface.copy()
+        fresh = True
+    writer.f.attrs["passages_requested"] = int(K)
+    nx = setup.grid.nx
+    cell_area = setup.grid.dx * setup.grid.dy
+    progress.run_started(first, K)
+    try:
+        last = K if stop_after is None else min(K, first + stop_after)
+        for k in range(first, last):
+            speed = prepared.speeds[k]
+            progress.passage_started(k, K, speed, prepared.n_steps)
+            result = run_passage(setup, surface, speed, on_step=progress.step)
+            surface = surface + result.wear_m
+            dt = setup.step_m / speed
+            freq, amp = delta_load_spectrum(result.delta_load_N, dt)
+            metrics = passage_metrics(result, surface, nx, cell_area)
+            writer.append(k, {
+                "surface_depth_m": surface, "wear_depth_m": result.wear_m, "load_N": result.load_N,
+                "contact_position_m": result.position_m, "time_s": result.time_s,
+                "creep_force_N": result.creep_force_N, "spectrum_frequency_Hz": freq,
+                "delta_load_spectrum_N": amp,
+            }, metrics)
+            progress.passage_finished(k, metrics)
+    except BaseException:
+        complete = int(writer.f.attrs.get("complete_passages", 0))
+        writer.close()
+        if fresh and complete == 0 and part.exists():
+            part.unlink()  # nothing of value written: leave no file behind
+        raise
+    return writer.finish(K)
