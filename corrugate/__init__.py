@@ -9,3 +9,25 @@ SI units inside the package; the edges (YAML, CLI, stored files) carry units in 
 """
 
 __version__ = "0.1.0"
+
+
+def load_scenario(path):
+    """Read and validate a scenario YAML file (see corrugate.config)."""
+    from .config import load_scenario as _load
+
+    return _load(path)
+
+
+def run(scenario, output=None, **options):
+    """Run a scenario (a Scenario or a YAML path) into an HDF5 file; returns the results (see
+    corrugate.simulation.run for the options: passages, solver, resume, overwrite, progress)."""
+    from .simulation import run as _run
+
+    return open_results(_run(scenario, output, **options))
+
+
+def open_results(path):
+    """Read a results file (complete passages), see corrugate.store.Results."""
+    from .store import open_results as _open
+
+    return _open(path)

@@ -61,5 +61,72 @@ def contact(
         write_case_arrays(result, output, case_path=case, command_line=" ".join(sys.argv))
 
 
+# --- corrugation runs (issue 4): run, info, validate, schema -------------------------------------
+
+
+@app.command()
+@reports_input_errors
+def run(
+    scenario: Path = typer.Argument(..., help="Scenario YAML (see configs/smoke.yaml; `corrugate schema`)."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", help="Results file (default runs/NAME.h5)."),
+    passages: Optional[int] = typer.Option(None, "--passages", help="Number of passages (overrides the scenario)."),
+    solver: Optional[str] = typer.Option(None, "--solver", help="Contact solver backend: fast or clarabel."),
+    resume: bool = typer.Option(False, "--resume", help="Continue after the last complete passage of the file."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing results file."),
+    no_progress: bool = typer.Option(False, "--no-progress", help="No progress bar."),
+):
+    """Run a corrugation scenario: K wheel passages, each written to HDF5 as it completes."""
+    from .config import load_scenario
+    from .simulation import check_output_path, run as run_scenario
+
+    if output is not None:
+        check_output_path(output)
+    model = load_scenario(scenario)
+    from .progress import make_progress
+
+    with make_progress(enabled=not no_progress) as progress:
+        path = run_scenario(model, output, passages=passages, solver=solver, resume=resume, overwrite=overwrite,
+                            progress=progress, command_line=" ".join(sys.argv))
+    typer.echo(f"wrote {path}", err=True)
+
+
+@app.command()
+@reports_input_errors
+def info(
+    results: Path = typer.Argument(..., help="Results file written by `corrugate run`."),
+    json_output: bool = typer.Option(False, "--json", help="Print one JSON object on stdout."),
+):
+    """What a results file holds, with the headline metrics of each passage and the spectral peaks."""
+    from .report import format_info, info_summary
+
+    summary = info_summary(results)
+    if json_output:
+        import json
+
+        typer.echo(json.dumps(summary))
+    else:
+        typer.echo(format_info(summary))
+
+
+@app.command()
+@reports_input_errors
+def validate(scenario: Path = typer.Argument(..., help="Scenario YAML to check.")):
+    """Check a scenario file; prints `ok` or one line naming the bad field (exit code 2)."""
+    from .config import load_scenario
+
+    model = load_scenario(scenario)
+    typer.echo(f"ok: {scenario} ({model.passages} passages, hash {model.sha256()[:12]})")
+
+
+@app.command()
+def schema():
+    """Print the JSON Schema of scenario files (for editor completion)."""
+    import json
+
+    from .config import json_schema
+
+    typer.echo(json.dumps(json_schema(), indent=2))
+
+
 def main() -> None:  # pragma: no cover - console entry point
     app()

@@ -295,6 +295,7 @@ class Scenario(_Model):
     # --- derived quantities -------------------------------------------------------------------
     @property
     def n_rail_cells(self) -> int:
+        """Cells along the analysed rail: the analysed length in elements, rounded to a whole number."""
         return int(round(self.rail.analysed_length_m / self.contact.element_length_m))
 
     def contact_angle_rad(self) -> float:
@@ -350,11 +351,6 @@ def check_consistency(scenario: Scenario) -> None:
             f"{scenario.rail.analysed_length_m} m is shorter than the contact grid "
             f"({nx} x {dx} m = {nx * dx:g} m)",
         )
-    if abs(scenario.n_rail_cells * dx - scenario.rail.analysed_length_m) > 1e-6 * dx + 1e-12:
-        raise InputError(
-            "rail.analysed_length_m",
-            f"must be a whole number of elements of {dx:g} m (got {scenario.rail.analysed_length_m})",
-        )
     for i, item in enumerate(scenario.irregularities):
         where = f"irregularities.{i}"
         if isinstance(item, Periodic):
@@ -394,11 +390,12 @@ def check_consistency(scenario: Scenario) -> None:
                 raise InputError(f"{where}.file", f"expected a .csv or .npy file (got {path.name})")
 
 
-def scenario_from_dict(data: object, source: str = "", base_dir: Path | None = None) -> Scenario:
+def scenario_from_dict(data: object, source: str = "", base_dir: Path | None = None,
+                       file_name: str = "scenario") -> Scenario:
     if data is None:
         data = {}
     if not isinstance(data, dict):
-        raise InputError(source or "scenario", f"expected a mapping of keys to values (got {type(data).__name__})")
+        raise InputError(file_name, f"expected a mapping of keys to values (got {type(data).__name__})")
     try:
         scenario = Scenario.model_validate(data)
     except ValidationError as error:
@@ -422,7 +419,7 @@ def load_scenario(path: str | Path) -> Scenario:
     except (yaml.YAMLError, UnicodeDecodeError) as error:
         first = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
         raise InputError(str(path), f"not a YAML file ({first})") from None
-    scenario = scenario_from_dict(data, source="", base_dir=path.resolve().parent)
+    scenario = scenario_from_dict(data, source="", base_dir=path.resolve().parent, file_name=str(path))
     if scenario.name is None:
         scenario.name = path.stem
     return scenario

@@ -1,0 +1,5 @@
+"""`python -m corrugate` runs the command line."""
+
+from .cli import app
+
+app()

@@ -1,0 +1,47 @@
+"""A rich progress bar over passages (and over steps for long passages), on stderr."""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+
+from .simulation import Progress
+
+LONG_PASSAGE_STEPS = 500
+
+
+class RichProgress(Progress):
+    def __init__(self, bar):
+        self.bar = bar
+        self.passage_task = None
+        self.step_task = None
+
+    def run_started(self, first_passage: int, passages: int) -> None:
+        self.passage_task = self.bar.add_task("passages", total=passages, completed=first_passage)
+
+    def passage_started(self, k: int, passages: int, speed_m_per_s: float, n_steps: int) -> None:
+        self.bar.update(self.passage_task, description=f"passage {k + 1}/{passages} at {speed_m_per_s:.3f} m/s")
+        if n_steps >= LONG_PASSAGE_STEPS:
+            if self.step_task is None:
+                self.step_task = self.bar.add_task("steps", total=n_steps)
+            self.bar.reset(self.step_task, total=n_steps)
+
+    def step(self, s: int, n_steps: int) -> None:
+        if self.step_task is not None:
+            self.bar.update(self.step_task, completed=s)
+
+    def passage_finished(self, k: int, metrics: dict) -> None:
+        self.bar.update(self.passage_task, completed=k + 1)
+
+
+@contextmanager
+def make_progress(enabled: bool = True):
+    if not enabled:
+        yield Progress()
+        return
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress as Bar, TextColumn, TimeElapsedColumn
+
+    bar = Bar(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+              console=Console(stderr=True), transient=False)
+    with bar:
+        yield RichProgress(bar)

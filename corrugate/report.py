@@ -1,0 +1,78 @@
+"""`corrugate info`: what a results file holds and its headline metrics per passage."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .analysis import spectrum_peaks
+from .store import open_results
+
+
+def info_summary(path, n_peaks: int = 5) -> dict:
+    """A JSON-ready summary of a results file (complete passages only)."""
+    r = open_results(path)
+    a = r.attrs
+    per_passage = []
+    for k in range(r.complete_passages):
+        peaks = spectrum_peaks(r["spectrum_frequency_Hz"][k], r["delta_load_spectrum_N"][k], n_peaks)
+        delta = r["load_N"][k] - r["static_load_N"][k]
+        per_passage.append({
+            "passage": k + 1,
+            "speed_m_per_s": float(r["speed_m_per_s"][k]),
+            "peak_to_trough_m": float(r["peak_to_trough_m"][k]),
+            "mean_wear_m": float(r["mean_wear_m"][k]),
+            "frictional_work_J": float(r["frictional_work_J"][k]),
+            "wear_volume_m3": float(r["wear_volume_m3"][k]),
+            "delta_load_max_N": float(delta.max()) if delta.size else 0.0,
+            "delta_load_min_N": float(delta.min()) if delta.size else 0.0,
+            "spectrum_peaks_Hz": peaks,
+        })
+    last = per_passage[-1] if per_passage else {}
+    ny, n = r.initial_surface_depth_m.shape
+    return {
+        "file": str(path),
+        "scenario_name": a.get("scenario_name", ""),
+        "scenario_sha256": a.get("scenario_sha256", ""),
+        "corrugate_version": a.get("corrugate_version", ""),
+        "git_revision": a.get("git_revision", ""),
+        "solver_backend": a.get("solver_backend", ""),
+        "dynamics_model": a.get("dynamics_model", ""),
+        "wheel": a.get("wheel"),
+        "wear_scale": a.get("wear_scale"),
+        "command_line": a.get("command_line", ""),
+        "created_utc": a.get("created_utc", ""),
+        "run_complete": r.run_complete,
+        "complete_passages": r.complete_passages,
+        "passages_requested": a.get("passages_requested"),
+        "rail_grid": {"cells_across": int(ny), "cells_along": int(n),
+                      "cell_length_m": float(r.x_m[1] - r.x_m[0]) if n > 1 else None,
+                      "analysed_length_m": float(n * (r.x_m[1] - r.x_m[0])) if n > 1 else None},
+        "steps_per_passage": int(r["load_N"].shape[1]) if r.complete_passages else None,
+        "spectrum_peaks_Hz": last.get("spectrum_peaks_Hz", []),
+        "peak_to_trough_m": last.get("peak_to_trough_m"),
+        "passages": per_passage,
+    }
+
+
+def format_info(summary: dict) -> str:
+    g = summary["rail_grid"]
+    state = "complete" if summary["run_complete"] else "partial"
+    lines = [
+        f"{summary['file']}: {state}, {summary['complete_passages']} of {summary['passages_requested']} passages",
+        f"scenario {summary['scenario_name']!r} (hash {summary['scenario_sha256'][:12]}), corrugate "
+        f"{summary['corrugate_version']} {summary['git_revision'][:12]}, solver {summary['solver_backend']}, "
+        f"dynamics {summary['dynamics_model']}, wheel {summary['wheel']}, wear scale {summary['wear_scale']}",
+        f"rail grid {g['cells_across']} x {g['cells_along']} cells of {1e3 * (g['cell_length_m'] or 0):.3g} mm "
+        f"({g['analysed_length_m']} m), {summary['steps_per_passage']} contact steps per passage",
+        "",
+        f"{'k':>4} {'speed m/s':>10} {'p-t depth um':>13} {'mean wear nm':>13} {'work J':>10} "
+        f"{'dP max/min kN':>16}  spectral peaks Hz",
+    ]
+    for p in summary["passages"]:
+        peaks = ", ".join(f"{f:.1f}" for f in p["spectrum_peaks_Hz"][:3])
+        lines.append(
+            f"{p['passage']:>4} {p['speed_m_per_s']:>10.3f} {1e6 * p['peak_to_trough_m']:>13.5f} "
+            f"{1e9 * p['mean_wear_m']:>13.4f} {p['frictional_work_J']:>10.3f} "
+            f"{1e-3 * p['delta_load_max_N']:>7.2f}/{1e-3 * p['delta_load_min_N']:<8.2f}  {peaks}"
+        )
+    return "\n".join(lines)
