@@ -1,0 +1,53 @@
+"""Vertical vehicle-track dynamics of Jin et al. (2005), Sec. 3.3 (Eqs. 11-17), and what is built on it.
+
+Public API (SI units throughout):
+
+* parameters: `load_parameter_set(name="jin2005", overrides=None) -> VehicleTrackParameters`
+* passages: `simulate_passage(params, speed_m_per_s, surface_depth_m, step_m=0.8e-3,
+  start_position_m=None, integrator="zhai") -> LoadHistory`; `simulate_load_history` for
+  arbitrary contact positions (e.g. a wheel at rest)
+* test rig (Sec. 3.4): `prescribed_load` (Eq. 18), `oscillating_creepage` (Eq. 19)
+* impulse test (Fig. 5): `scratch_depth`, `impulse_test`, `linear_spectrum`, `spectrum_peaks`
+* track flexibility (Fig. 19, Eqs. 22-24): `static_flexibility`, `sleeper_flexibility_function`
+* linear analysis about the static state: `load_receptance`, `rail_receptance`,
+  `natural_frequencies_Hz`, `impulse_load_spectrum`
+"""
+
+from .excitation import oscillating_creepage, prescribed_load, scratch_depth
+from .flexibility import StaticFlexibility, sleeper_flexibility_function, static_flexibility
+from .frequency import (
+    impulse_load_spectrum,
+    load_receptance,
+    natural_frequencies_Hz,
+    rail_receptance,
+)
+from .impulse import ImpulseResult, impulse_test
+from .parameters import VehicleTrackParameters, available_parameter_sets, load_parameter_set
+from .passage import LoadHistory, simulate_load_history, simulate_passage
+from .spectrum import linear_spectrum, spectrum_peaks
+
+receptance = load_receptance
+
+__all__ = [
+    "ImpulseResult",
+    "LoadHistory",
+    "StaticFlexibility",
+    "VehicleTrackParameters",
+    "available_parameter_sets",
+    "impulse_load_spectrum",
+    "impulse_test",
+    "linear_spectrum",
+    "load_parameter_set",
+    "load_receptance",
+    "natural_frequencies_Hz",
+    "oscillating_creepage",
+    "prescribed_load",
+    "rail_receptance",
+    "receptance",
+    "scratch_depth",
+    "simulate_load_history",
+    "simulate_passage",
+    "sleeper_flexibility_function",
+    "spectrum_peaks",
+    "static_flexibility",
+]

@@ -1,0 +1,140 @@
+"""Frequency-domain analysis of the model linearised about its static state (Eqs. 11-17).
+
+With the wheel fixed at x_P and the Hertz spring of Eq. (17) linearised at the static load,
+k_H = 1.5 C_H^(2/3) P0^(1/3), a surface depth r(t) = r_hat exp(i omega t) drives
+
+    (-omega^2 M + i omega C + K + k_H c c^T) u_hat = k_H c r_hat,
+    P_hat = k_H (c . u_hat - r_hat),
+
+so the load receptance to the surface (the transfer from a dip r to the load P) is
+H(omega) = P_hat / r_hat. A dip lowers the load: H(0) is negative. Its magnitude peaks at the
+frequencies the impulse test of Sec. 3.3 excites (Fig. 5). The moving-load (parametric) effect of the
+discrete supports is not in this linear analysis.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+
+from .model import AssembledModel, assemble, contact_stiffness_N_per_m
+from .parameters import VehicleTrackParameters
+
+
+def _linear_system(params: VehicleTrackParameters, position_m: float):
+    model = assemble(params)
+    c = model.contact_vector(position_m)
+    k_h = contact_stiffness_N_per_m(params, params.static_wheel_load_N)
+    return model, c, k_h, model.stiffness + k_h * np.outer(c, c)
+
+
+def _state_matrix(model: AssembledModel, stiffness: np.ndarray) -> np.ndarray:
+    n = model.dof_count
+    inv_mass = 1.0 / model.mass[:, None]
+    state = np.zeros((2 * n, 2 * n))
+    state[:n, n:] = np.eye(n)
+    state[n:, :n] = -inv_mass * stiffness
+    state[n:, n:] = -inv_mass * model.damping
+    return state
+
+
+def load_receptance(
+    params: VehicleTrackParameters, frequencies_Hz, position_m: float
+) -> np.ndarray:
+    """H(f) = P_hat / r_hat [N/m], complex, of the linearised model with the wheel at x_P.
+
+    Evaluated through the state-space eigen-decomposition A = V diag(lambda) V^-1 of the linear
+    system, c . u_hat = sum_j (c^T V)_j (V^-1 b)_j / (i omega - lambda_j), b = [0; M^-1 k_H c];
+    `load_receptance_direct` solves the same system frequency by frequency (used by the tests).
+    """
+    model, c, k_h, stiffness = _linear_system(params, position_m)
+    n = model.dof_count
+    eigenvalues, vectors = scipy.linalg.eig(_state_matrix(model, stiffness))
+    b = np.concatenate([np.zeros(n), k_h * c / model.mass])
+    right = np.linalg.solve(vectors, b)
+    left = c @ vectors[:n]
+    omega = 2.0 * np.pi * np.atleast_1d(np.asarray(frequencies_Hz, dtype=float))
+    response = (left * right)[None, :] / (1j * omega[:, None] - eigenvalues[None, :])
+    return k_h * (response.sum(axis=1) - 1.0)
+
+
+def load_receptance_direct(
+    params: VehicleTrackParameters, frequencies_Hz, position_m: float
+) -> np.ndarray:
+    """The same H(f) as `load_receptance`, by a dense solve of the dynamic stiffness per frequency."""
+    model, c, k_h, stiffness = _linear_system(params, position_m)
+    result = []
+    for f in np.atleast_1d(np.asarray(frequencies_Hz, dtype=float)):
+        omega = 2.0 * np.pi * f
+        dynamic = stiffness + 1j * omega * model.damping - omega**2 * np.diag(model.mass)
+        u = np.linalg.solve(dynamic, k_h * c)
+        result.append(k_h * (c @ u - 1.0))
+    return np.asarray(result)
+
+
+def rail_receptance(
+    params: VehicleTrackParameters, frequencies_Hz, position_m: float
+) -> np.ndarray:
+    """Point receptance Z_r(x)/F [m/N] of the track alone (no vehicle) for a force on the rail at x."""
+    model = assemble(params)
+    track = model.track_slice
+    y = np.zeros(model.dof_count - 2)
+    y[: params.rail_mode_count] = -model.contact_vector(position_m)[model.rail_slice]
+    mass = np.diag(model.mass[track])
+    result = []
+    for f in np.atleast_1d(np.asarray(frequencies_Hz, dtype=float)):
+        omega = 2.0 * np.pi * f
+        dynamic = (
+            model.stiffness[track, track]
+            + 1j * omega * model.damping[track, track]
+            - omega**2 * mass
+        )
+        result.append(y @ np.linalg.solve(dynamic, y))
+    return np.asarray(result)
+
+
+def natural_frequencies_Hz(params: VehicleTrackParameters, position_m: float) -> np.ndarray:
+    """Damped natural frequencies Im(lambda)/(2 pi) of the linearised coupled system, ascending.
+
+    From the state-space eigenvalues lambda of [[0, I], [-M^-1 K_lin, -M^-1 C]]; only the
+    underdamped modes (Im lambda > 0) are returned.
+    """
+    model, _, _, stiffness = _linear_system(params, position_m)
+    state = _state_matrix(model, stiffness)
+    eigenvalues = scipy.linalg.eigvals(state)
+    return np.sort(eigenvalues.imag[eigenvalues.imag > 0]) / (2.0 * np.pi)
+
+
+
+
+def half_sine_spectrum(frequencies_Hz, duration_s: float, depth_m: float) -> np.ndarray:
+    """R(f) = int_0^T d sin(pi t / T) exp(-i omega t) dt = d pi T (1 + e^{-i omega T}) / (pi^2 - (omega T)^2).
+
+    The Fourier transform of the scratch of Sec. 3.3 as the wheel sees it (T = length / speed).
+    """
+    omega_t = 2.0 * np.pi * np.asarray(frequencies_Hz, dtype=float) * duration_s
+    denominator = np.pi**2 - omega_t**2
+    near = np.abs(denominator) < 1e-9
+    safe = np.where(near, 1.0, denominator)
+    value = depth_m * np.pi * duration_s * (1.0 + np.exp(-1j * omega_t)) / safe
+    # the removable singularity at omega T = pi: the limit is -i d T / 2
+    return np.where(near, -0.5j * depth_m * duration_s, value)
+
+
+def impulse_load_spectrum(
+    params: VehicleTrackParameters,
+    frequencies_Hz,
+    position_m: float,
+    speed_m_per_s: float,
+    record_s: float,
+    scratch_length_m: float = 0.03,
+    scratch_depth_m: float = 1e-5,
+) -> np.ndarray:
+    """The amplitude spectrum of Delta P over the scratch predicted by the linear model.
+
+    |H(f) R(f)| scaled like `spectrum.linear_spectrum` of a record of length `record_s`:
+    2 |X_k| / N = 2 |H R| / record_s for a response that has died out within the record.
+    """
+    h = load_receptance(params, frequencies_Hz, position_m)
+    r = half_sine_spectrum(frequencies_Hz, scratch_length_m / speed_m_per_s, scratch_depth_m)
+    return 2.0 * np.abs(h * r) / record_s
