@@ -30,6 +30,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from .errors import InputError
 from .wear import RailWork
 
 
@@ -150,7 +151,7 @@ def passage_loads(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float
 def run_passage(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float,
                 on_step: Optional[Callable[[int, int], None]] = None) -> PassageResult:
     """One passage over `surface` (ny, n_rail) [m]; returns its loads and wear (the surface is not changed)."""
-    from .contact import Creepage, TransientRolling
+    from .contact import ContactAreaAtGridEdge, Creepage, TransientRolling
 
     grid = setup.grid
     nx = grid.nx
@@ -186,10 +187,14 @@ def run_passage(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float,
             if lateral is not None:
                 creepage = Creepage(longitudinal=setup.creepage.longitudinal, lateral=float(lateral[s]),
                                     spin=setup.creepage.spin)
-            if not in_contact:
-                rolling.start_steady(gap, normal_force[s], creepage=creepage)
-                in_contact = True
-            step = rolling.step(gap, normal_force[s], creepage=creepage)
+            try:
+                if not in_contact:
+                    rolling.start_steady(gap, normal_force[s], creepage=creepage)
+                    in_contact = True
+                step = rolling.step(gap, normal_force[s], creepage=creepage)
+            except ContactAreaAtGridEdge as error:
+                raise InputError(error.field, f"at x_P = {positions[s]:.4f} m, P = {load[s]:.0f} N: "
+                                 f"{error.problem}") from None
             work.add(step.frictional_work_density, s)
             total_work += step.frictional_power_W * dt
             creep[s, 0] = step.forces["Fx_N"]
