@@ -9,6 +9,7 @@ has its centre at ((ix - (nx-1)/2) dx, (iy - (ny-1)/2) dy). Arrays on the grid h
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -53,7 +54,14 @@ class ContactGrid:
 
     def mesh(self) -> tuple[np.ndarray, np.ndarray]:
         """(X, Y) element centres, each of shape (ny, nx)."""
-        return np.meshgrid(self.x, self.y)
+        return self._mesh
+
+    @cached_property
+    def _mesh(self) -> tuple[np.ndarray, np.ndarray]:
+        X, Y = np.meshgrid(self.x, self.y)
+        X.flags.writeable = False
+        Y.flags.writeable = False
+        return X, Y
 
     def border_mask(self) -> np.ndarray:
         """True on the elements of the outermost rows and columns."""

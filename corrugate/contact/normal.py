@@ -1,0 +1,111 @@
+"""Fast solver of the normal contact problem (normal part of Eq. 3): active set with a cached factor.
+
+Minimise 1/2 p A p + (h - q) p A0 subject to p >= 0 and A0 sum(p) = P. Its KKT conditions are
+e = h + A p - q >= 0, p >= 0, e p = 0: the deformed gap e vanishes where the pressure is positive.
+For a trial contact set C the equalities A_CC p_C - q = -h_C, A0 sum(p_C) = P are linear; elements
+with negative pressure leave C and elements with negative gap join it, until both conditions hold
+(Kalker's NORM, Kalker 1990 Sec. 5.2). A rolling contact changes its contact set rarely from one step
+to the next, so the Cholesky factor of A_CC is kept and reused while the set is unchanged. If the
+active set cycles, the solver falls back to Polonsky and Keer's bound-constrained conjugate gradients
+(Wear 231 (1999) 206), which always converges.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import cho_factor, cho_solve
+
+from .grid import ContactGrid
+from .solution import NormalSolution
+
+MAX_ACTIVE_SET_ITERATIONS = 60
+
+
+class ActiveSetNormalSolver:
+    """Solves the normal problem on a fixed grid; keeps the last contact set and its factor."""
+
+    def __init__(self, grid: ContactGrid, normal_matrix: np.ndarray, gap_tolerance: float = 1e-12):
+        self.grid = grid
+        self.A = normal_matrix
+        self.area = grid.element_area
+        self.gap_tolerance = gap_tolerance  # [m], far below the displacements of interest (1e-6 m)
+        self._active: np.ndarray | None = None
+        self._factor_key: bytes | None = None
+        self._factor = None
+        self._ones_solution: np.ndarray | None = None
+
+    def _factorise(self, active: np.ndarray) -> None:
+        key = active.tobytes()
+        if key == self._factor_key:
+            return
+        idx = np.flatnonzero(active)
+        self._factor = cho_factor(self.A[np.ix_(idx, idx)], lower=True, check_finite=False)
+        self._ones_solution = cho_solve(self._factor, np.ones(idx.size), check_finite=False)
+        self._factor_key = key
+
+    def _solve_on(self, active: np.ndarray, h: np.ndarray, force: float) -> tuple[np.ndarray, float]:
+        self._factorise(active)
+        idx = np.flatnonzero(active)
+        y_h = cho_solve(self._factor, h[idx], check_finite=False)
+        y_1 = self._ones_solution
+        approach = (force / self.area + y_h.sum()) / y_1.sum()
+        p = np.zeros_like(h)
+        p[idx] = approach * y_1 - y_h
+        return p, approach
+
+    def solve(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
+        h = np.asarray(gap, dtype=float).reshape(-1)
+        if normal_force <= 0.0:
+            self._active = None
+            return NormalSolution(np.zeros(self.grid.shape), float(-h.min()))
+        active = self._active if self._active is not None else h <= np.quantile(h, 0.5)
+        active = active.copy()
+        for _ in range(MAX_ACTIVE_SET_ITERATIONS):
+            if not active.any():
+                active[np.argmin(h)] = True
+            p, approach = self._solve_on(active, h, normal_force)
+            negative = active & (p < 0.0)
+            if negative.any():
+                active &= ~negative
+                continue
+            deformed_gap = h + self.A @ p - approach
+            penetrating = ~active & (deformed_gap < -self.gap_tolerance)
+            if penetrating.any():
+                active |= penetrating
+                continue
+            self._active = active
+            return NormalSolution(p.reshape(self.grid.shape), float(approach))
+        self._active = None
+        return polonsky_keer(self.A, h, normal_force, self.area, self.grid)
+
+
+def polonsky_keer(A: np.ndarray, h: np.ndarray, force: float, area: float, grid: ContactGrid,
+                  rtol: float = 1e-13, max_iterations: int = 10000) -> NormalSolution:
+    """Bound-constrained conjugate gradients for the normal problem (Polonsky & Keer 1999)."""
+    n = h.size
+    p = np.full(n, force / (area * n))
+    t = np.zeros(n)
+    delta, g_norm_old = 0.0, 1.0
+    for _ in range(max_iterations):
+        gap = A @ p + h
+        contact = p > 0.0
+        gap -= gap[contact].mean()
+        g_norm = float(np.sum(gap[contact] ** 2))
+        t = np.where(contact, gap + delta * (g_norm / g_norm_old) * t, 0.0)
+        g_norm_old = g_norm
+        r = A @ t
+        r -= r[contact].mean()
+        denom = float(np.dot(r[contact], t[contact]))
+        tau = float(np.dot(gap[contact], t[contact]) / denom) if denom != 0.0 else 0.0
+        p_old = p.copy()
+        p = p - tau * t
+        p[p < 0.0] = 0.0
+        overlap = (p == 0.0) & (gap < 0.0)
+        delta = 0.0 if overlap.any() else 1.0
+        p[overlap] -= tau * gap[overlap]
+        p *= force / (area * p.sum())
+        if np.abs(p - p_old).sum() <= rtol * np.abs(p).sum():
+            break
+    contact = p > 0.0
+    approach = float(np.mean((A @ p + h)[contact]))
+    return NormalSolution(p.reshape(grid.shape), approach)

@@ -1,0 +1,143 @@
+"""One interface over two backends of the contact problem of Eq. (3).
+
+`clarabel` is the reference (cvxpy + Clarabel, see reference.py); `fast` (the default) is the active-set
+normal solver of normal.py with the Gauss-Seidel tangential solver and direct steady-rolling solver of
+tangential.py and steady.py. Both take and return SI arrays on the grid (shape (ny, nx), tangential
+fields (2, ny, nx)) and report a contact area that reaches the grid border as an error instead of
+truncating it.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+
+import numpy as np
+
+from ..errors import InputError
+from .grid import ContactGrid, Material
+from .influence import InfluenceKernels
+from .normal import ActiveSetNormalSolver
+from .solution import ContactAreaAtGridEdge, NormalSolution, TangentialSolution
+from .tangential import GaussSeidelTangentialSolver
+
+BACKENDS = ("fast", "clarabel")
+
+
+class ContactSolver(ABC):
+    """Normal problem, transient tangential step and steady rolling on one grid."""
+
+    backend = ""
+
+    def __init__(self, grid: ContactGrid, material: Material, friction: float):
+        if not friction > 0.0:
+            raise InputError("friction", f"must be positive (got {friction})")
+        self.grid = grid
+        self.material = material
+        self.friction = friction
+        self.kernels = InfluenceKernels.build(grid, material)
+        self._border = grid.border_mask()
+
+    def solve_normal(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
+        """Pressure and approach for the undeformed gap [m] and total normal force [N]."""
+        solution = self._solve_normal(np.asarray(gap, dtype=float), float(normal_force))
+        n_border = int(np.count_nonzero(solution.contact & self._border))
+        if n_border and self.grid.nx > 2 and self.grid.ny > 2:
+            raise ContactAreaAtGridEdge(n_border)
+        return solution
+
+    @abstractmethod
+    def tangential_step(self, pressure: np.ndarray, rigid_slip: np.ndarray, previous_displacement: np.ndarray,
+                        initial_traction: np.ndarray | None = None) -> TangentialSolution:
+        """Transient step: tractions for b = W - u' under |p_tau| <= f p_3 (Eqs. 3, 4, 9)."""
+
+    def previous_displacement(self, traction: np.ndarray, pressure: np.ndarray) -> np.ndarray:
+        """u' of Eq. (3): the displacement difference [m] that the previous step's traction produces at
+        the particles now under each element (one element ahead), where the pressure is positive."""
+        u = self.kernels.tangential_displacement(traction, shift_x=1)
+        u[:, ~(np.asarray(pressure) > 0.0)] = 0.0
+        return u
+
+    def steady(self, pressure: np.ndarray, rigid_slip: np.ndarray) -> TangentialSolution:
+        """Steady rolling: the traction that repeats itself from one rolling step to the next."""
+        return self.steady_fixed_point(pressure, rigid_slip)
+
+    #: fixed point of transient steps reached when no traction changes by more than this times f max(p_3)
+    steady_tolerance = 1e-8
+
+    def steady_fixed_point(self, pressure: np.ndarray, rigid_slip: np.ndarray,
+                           max_steps: int = 5000) -> TangentialSolution:
+        """Transient steps over an unchanging contact until the traction stops changing."""
+        relative_tolerance = self.steady_tolerance
+        traction = np.zeros((2,) + self.grid.shape)
+        scale = self.friction * float(np.max(pressure))
+        solution = None
+        for _ in range(max_steps):
+            previous = self.previous_displacement(traction, pressure)
+            solution = self.tangential_step(pressure, rigid_slip, previous, initial_traction=traction)
+            change = float(np.abs(solution.traction - traction).max())
+            traction = solution.traction
+            if change <= relative_tolerance * scale:
+                return solution
+        raise RuntimeError("transient steps did not settle to steady rolling")
+
+    @abstractmethod
+    def _solve_normal(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
+        """The backend's normal solution, before the border check."""
+
+
+class FastContactSolver(ContactSolver):
+    backend = "fast"
+    steady_tolerance = 1e-7
+
+    def steady(self, pressure, rigid_slip):
+        """Fixed point of transient steps, each solved ten times tighter than the fixed point asks."""
+        default = self._tangential.relative_tolerance
+        self._tangential.relative_tolerance = 0.1 * self.steady_tolerance
+        try:
+            return self.steady_fixed_point(pressure, rigid_slip)
+        finally:
+            self._tangential.relative_tolerance = default
+
+    def __init__(self, grid: ContactGrid, material: Material, friction: float):
+        super().__init__(grid, material, friction)
+        self._normal = ActiveSetNormalSolver(grid, self.kernels.normal_matrix)
+        self._tangential = GaussSeidelTangentialSolver(self.kernels, friction)
+
+    def _solve_normal(self, gap, normal_force):
+        return self._normal.solve(gap, normal_force)
+
+    def tangential_step(self, pressure, rigid_slip, previous_displacement, initial_traction=None):
+        return self._tangential.step(pressure, rigid_slip, previous_displacement, initial_traction)
+
+    def previous_displacement(self, traction, pressure):
+        return self._tangential.previous_displacement(traction, np.asarray(pressure) > 0.0)
+
+    @property
+    def last_sweeps(self) -> int:
+        return self._tangential.last_sweeps
+
+
+class ClarabelContactSolver(ContactSolver):
+    backend = "clarabel"
+
+    def __init__(self, grid: ContactGrid, material: Material, friction: float):
+        super().__init__(grid, material, friction)
+        from .reference import ClarabelNormalProblem, ClarabelTangentialProblem
+
+        self._normal = ClarabelNormalProblem(self.kernels)
+        self._tangential = ClarabelTangentialProblem(self.kernels)
+
+    def _solve_normal(self, gap, normal_force):
+        return self._normal.solve(gap, normal_force)
+
+    def tangential_step(self, pressure, rigid_slip, previous_displacement, initial_traction=None):
+        bound = self.friction * np.asarray(pressure)
+        return self._tangential.solve(bound, rigid_slip - previous_displacement)
+
+
+def make_solver(backend: str, grid: ContactGrid, material: Material, friction: float) -> ContactSolver:
+    """The contact solver of the named backend: 'fast' (default) or 'clarabel' (reference)."""
+    solvers = {"fast": FastContactSolver, "clarabel": ClarabelContactSolver}
+    if backend not in solvers:
+        raise InputError("solver", f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
+    return solvers[backend](grid, material, friction)

@@ -1,0 +1,220 @@
+"""Fast solver of the transient tangential problem (Eqs. 3, 4, 6, 9) for a given pressure.
+
+With the pressure p_3 fixed (identical materials: no normal-tangential coupling), minimising Eq. (3)
+over the tangential tractions is the convex problem
+
+    min 1/2 p A p + b p    s.t. |p_J| <= g_J = f p_3J,    b = W - u'
+
+whose optimality conditions are the slip S = b + A p of Eq. (9) with S_J = 0 where |p_J| < g_J (stick)
+and p_J = -g_J S_J / |S_J| where the element slips. It is solved by block Gauss-Seidel over the contact
+elements (Kalker's ConvexGS): each 2 x 2 element problem is solved exactly, the slip field is updated
+after every change, and the sweep runs from the leading edge (+x) to the trailing edge, the direction
+in which the material flows through the contact (the reverse order converges several times slower).
+
+The coefficients among the contact elements are gathered once per contact set into one dense array
+whose row c holds (A_xx, A_xy, A_yy) from element c to all others, so the slip update after one
+element's change is a single contiguous pass (gathering beats indexing the Toeplitz kernels in place
+by a factor of four here, measured).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .grid import ContactGrid
+from .influence import InfluenceKernels
+from .solution import TangentialSolution
+
+
+@njit(cache=True)
+def _slip_element(rx, ry, dxx, dyy, bound):
+    """Exact solution of one element's problem: minimise 1/2 p.D p + r.p over |p| <= bound.
+
+    Returns (px, py, sticks). In slip, p = -bound e with e = (rx/(lam + bound dxx), ry/(lam + bound dyy))
+    and |e| = 1; the root lam > 0 lies in [|r| - bound max(D), |r| - bound min(D)].
+    """
+    tx = -rx / dxx
+    ty = -ry / dyy
+    if tx * tx + ty * ty <= bound * bound:
+        return tx, ty, True
+    alpha = bound * dxx
+    beta = bound * dyy
+    rnorm = np.sqrt(rx * rx + ry * ry)
+    lam = max(rnorm - max(alpha, beta), 0.0)
+    for _ in range(50):
+        ax = lam + alpha
+        ay = lam + beta
+        phi = rx * rx / (ax * ax) + ry * ry / (ay * ay) - 1.0
+        dphi = -2.0 * (rx * rx / (ax * ax * ax) + ry * ry / (ay * ay * ay))
+        step = phi / dphi
+        lam -= step
+        if abs(step) <= 1e-15 * (abs(lam) + rnorm):
+            break
+    ex = rx / (lam + alpha)
+    ey = ry / (lam + beta)
+    norm = np.sqrt(ex * ex + ey * ey)
+    return -bound * ex / norm, -bound * ey / norm, False
+
+
+@njit(cache=True)
+def gather_blocks(ktxx, ktyy, ktxy, ny, nx, iy, ix, jy, jx, shift_x):
+    """B[c, :, a] = (A_xx, A_xy, A_yy) from source element c to field element a (field moved shift_x
+    elements in x): row c holds everything one source element's change touches, contiguously."""
+    B = np.empty((jy.size, 3, iy.size))
+    for c in range(jy.size):
+        for a in range(iy.size):
+            kx = ix[a] - jx[c] + nx + shift_x
+            ky = iy[a] - jy[c] + ny - 1
+            B[c, 0, a] = ktxx[kx, ky]
+            B[c, 1, a] = ktxy[kx, ky]
+            B[c, 2, a] = ktyy[kx, ky]
+    return B
+
+
+@njit(cache=True, fastmath=True)
+def _apply(B, qx, qy):
+    """(u_x, u_y) = A q with the blocks of gather_blocks."""
+    n = B.shape[2]
+    ux = np.zeros(n)
+    uy = np.zeros(n)
+    for c in range(qx.size):
+        a, b = qx[c], qy[c]
+        if a == 0.0 and b == 0.0:
+            continue
+        row = B[c]
+        for k in range(n):
+            ux[k] += row[0, k] * a + row[1, k] * b
+            uy[k] += row[1, k] * a + row[2, k] * b
+    return ux, uy
+
+
+@njit(cache=True, fastmath=True)
+def _gauss_seidel(B, bound, bx, by, px, py, tolerance, max_sweeps):
+    """Block Gauss-Seidel over the contact elements in list order; (px, py) are updated in place.
+
+    Changes below a tenth of the tolerance are not applied, so converged regions cost nothing.
+    Returns (slip x, slip y, stick, sweeps)."""
+    n = bound.size
+    ux, uy = _apply(B, px, py)
+    sx = bx + ux
+    sy = by + uy
+    skip = 0.1 * tolerance
+    stick = np.zeros(n, dtype=np.bool_)
+    sweeps = 0
+    for sweep in range(max_sweeps):
+        sweeps = sweep + 1
+        largest = 0.0
+        for j in range(n):
+            dxx = B[j, 0, j]
+            dyy = B[j, 2, j]
+            rx = sx[j] - dxx * px[j]
+            ry = sy[j] - dyy * py[j]
+            qx, qy, sticks = _slip_element(rx, ry, dxx, dyy, bound[j])
+            stick[j] = sticks
+            dpx = qx - px[j]
+            dpy = qy - py[j]
+            change = max(abs(dpx), abs(dpy))
+            if change <= skip:
+                continue
+            largest = max(largest, change)
+            px[j] = qx
+            py[j] = qy
+            row = B[j]
+            for k in range(n):  # the coefficients are symmetric: row j is column j
+                sx[k] += row[0, k] * dpx + row[1, k] * dpy
+                sy[k] += row[1, k] * dpx + row[2, k] * dpy
+        if largest <= tolerance:
+            break
+    return sx, sy, stick, sweeps
+
+
+class ContactElements:
+    """Elements of a mask ordered leading edge (largest x) first, then by y."""
+
+    def __init__(self, mask: np.ndarray):
+        iy, ix = np.nonzero(mask)
+        order = np.lexsort((iy, -ix))
+        self.iy = iy[order].astype(np.int64)
+        self.ix = ix[order].astype(np.int64)
+
+    @property
+    def size(self) -> int:
+        return self.iy.size
+
+
+class GaussSeidelTangentialSolver:
+    """Transient tangential step by block Gauss-Seidel over the contact elements."""
+
+    def __init__(self, kernels: InfluenceKernels, friction: float,
+                 relative_tolerance: float = 1e-6, max_sweeps: int = 10000):
+        self.kernels = kernels
+        self.grid = kernels.grid
+        self.friction = friction
+        self.relative_tolerance = relative_tolerance  # of f max(p_3): 1e-3 of the agreement required
+        self.max_sweeps = max_sweeps
+        self.last_sweeps = 0
+        self._kt = tuple(np.ascontiguousarray(k.T) for k in (kernels.xx, kernels.yy, kernels.xy))
+        self._elements: dict[bytes, ContactElements] = {}
+        self._blocks: dict[tuple[bytes, bytes, int], np.ndarray] = {}
+
+    def _element_list(self, mask: np.ndarray) -> ContactElements:
+        key = mask.tobytes()
+        if key not in self._elements:
+            if len(self._elements) >= 8:
+                self._elements.pop(next(iter(self._elements)))
+            self._elements[key] = ContactElements(mask)
+        return self._elements[key]
+
+    def _coefficients(self, field: np.ndarray, source: np.ndarray, shift_x: int):
+        """Dense coefficient blocks from the source to the field elements, kept for the last few element
+        sets (a rolling contact keeps its contact set for many steps)."""
+        key = (field.tobytes(), source.tobytes(), shift_x)
+        f, s = self._element_list(field), self._element_list(source)
+        if key not in self._blocks:
+            if len(self._blocks) >= 4:
+                self._blocks.pop(next(iter(self._blocks)))
+            g = self.grid
+            self._blocks[key] = gather_blocks(*self._kt, g.ny, g.nx, f.iy, f.ix, s.iy, s.ix, shift_x)
+        return f, s, self._blocks[key]
+
+    def previous_displacement(self, traction: np.ndarray, at: np.ndarray) -> np.ndarray:
+        """u' (2, ny, nx) on the elements in `at`: the displacement that the previous step's traction
+        produces one element ahead (Eq. 3), zero elsewhere."""
+        u = np.zeros((2,) + self.grid.shape)
+        loaded = np.any(traction != 0.0, axis=0)
+        if not loaded.any() or not at.any():
+            return u
+        field, source, B = self._coefficients(at, loaded, 1)
+        ux, uy = _apply(B, traction[0, source.iy, source.ix], traction[1, source.iy, source.ix])
+        u[0, field.iy, field.ix] = ux
+        u[1, field.iy, field.ix] = uy
+        return u
+
+    def step(self, pressure: np.ndarray, rigid_slip: np.ndarray, previous_displacement: np.ndarray,
+             initial_traction: np.ndarray | None = None) -> TangentialSolution:
+        """One transient step: b = W - u', u' the previous displacement at the current particles."""
+        g = self.grid
+        bound_grid = self.friction * pressure
+        contact = bound_grid > 0.0
+        traction = np.zeros((2,) + g.shape)
+        slip = np.zeros((2,) + g.shape)
+        stick_grid = np.zeros(g.shape, dtype=bool)
+        if not contact.any():
+            return TangentialSolution(traction, slip, stick_grid)
+        el, _, B = self._coefficients(contact, contact, 0)
+        iy, ix = el.iy, el.ix
+        bound = bound_grid[iy, ix]
+        bx = rigid_slip[0, iy, ix] - previous_displacement[0, iy, ix]
+        by = rigid_slip[1, iy, ix] - previous_displacement[1, iy, ix]
+        if initial_traction is None:
+            px, py = np.zeros(iy.size), np.zeros(iy.size)
+        else:
+            px, py = initial_traction[0, iy, ix].copy(), initial_traction[1, iy, ix].copy()
+        sx, sy, stick, sweeps = _gauss_seidel(B, bound, bx, by, px, py, self.relative_tolerance * bound.max(),
+                                              self.max_sweeps)
+        self.last_sweeps = sweeps
+        traction[0, iy, ix], traction[1, iy, ix] = px, py
+        slip[0, iy, ix], slip[1, iy, ix] = np.where(stick, 0.0, sx), np.where(stick, 0.0, sy)
+        stick_grid[iy, ix] = stick
+        return TangentialSolution(traction, slip, stick_grid)

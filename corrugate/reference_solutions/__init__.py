@@ -1,0 +1,1 @@
+"""Analytical and tabulated solutions that the contact solver is tested against."""

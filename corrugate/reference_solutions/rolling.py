@@ -1,0 +1,47 @@
+"""Analytical tangential contact solutions (Johnson, Contact Mechanics, 1985, Secs. 7.2 and 8.3).
+
+Carter (1926), two-dimensional steady rolling of cylinders with creepage xi under a Hertz strip
+pressure p0 sqrt(1 - x^2/a^2): the stick zone lies at the leading edge, of half-width a', with
+
+    Q / (f P) = 1 - (a'/a)^2,   |xi| = (f a / R)(1 - a'/a) = 2 f p0 (1 - a'/a) / E*
+
+(with p0 = a E* / (2R)) and traction q(x) = f p0 [sqrt(1 - x^2/a^2) - (a'/a) sqrt(1 - (x - d)^2/a'^2)],
+d = a - a', the second term only in the stick zone, where the leading edge is at x = +a.
+
+Cattaneo-Mindlin, a Hertz circle of radius a under an increasing tangential force Q < f P without
+rolling: an annulus slips, the central stick circle has radius c = a (1 - Q/(f P))^(1/3) and the
+traction is f p0 [sqrt(1 - r^2/a^2) - (c/a) sqrt(1 - r^2/c^2)] (exact for nu = 0, where the tangential
+compliance equals the normal one).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def carter_stick_half_width(creepage: float, friction: float, max_pressure: float, half_width: float,
+                            contact_modulus: float) -> float:
+    """a' [m] from |xi| = 2 f p0 (1 - a'/a) / E* (zero when the whole strip slips)."""
+    ratio = 1.0 - abs(creepage) * contact_modulus / (2.0 * friction * max_pressure)
+    return half_width * max(ratio, 0.0)
+
+
+def carter_traction(x: np.ndarray, friction: float, max_pressure: float, half_width: float,
+                    stick_half_width: float) -> np.ndarray:
+    """Magnitude of Carter's traction along the rolling direction (leading edge at +a)."""
+    a, a1 = half_width, stick_half_width
+    q = np.sqrt(np.clip(1.0 - (x / a) ** 2, 0.0, None))
+    if a1 > 0.0:
+        d = a - a1
+        q = q - (a1 / a) * np.sqrt(np.clip(1.0 - ((x - d) / a1) ** 2, 0.0, None))
+    return friction * max_pressure * q
+
+
+def carter_force_ratio(half_width: float, stick_half_width: float) -> float:
+    """Q / (f P) = 1 - (a'/a)^2."""
+    return 1.0 - (stick_half_width / half_width) ** 2
+
+
+def mindlin_stick_radius(radius: float, force_ratio: float) -> float:
+    """c = a (1 - Q/(f P))^(1/3)."""
+    return radius * (1.0 - force_ratio) ** (1.0 / 3.0)
