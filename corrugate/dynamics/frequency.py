@@ -93,20 +93,6 @@ def rail_receptance(
     return np.asarray(result)
 
 
-def natural_frequencies_Hz(params: VehicleTrackParameters, position_m: float) -> np.ndarray:
-    """Damped natural frequencies Im(lambda)/(2 pi) of the linearised coupled system, ascending.
-
-    From the state-space eigenvalues lambda of [[0, I], [-M^-1 K_lin, -M^-1 C]]; only the
-    underdamped modes (Im lambda > 0) are returned.
-    """
-    model, _, _, stiffness = _linear_system(params, position_m)
-    state = _state_matrix(model, stiffness)
-    eigenvalues = scipy.linalg.eigvals(state)
-    return np.sort(eigenvalues.imag[eigenvalues.imag > 0]) / (2.0 * np.pi)
-
-
-
-
 def half_sine_spectrum(frequencies_Hz, duration_s: float, depth_m: float) -> np.ndarray:
     """R(f) = int_0^T d sin(pi t / T) exp(-i omega t) dt = d pi T (1 + e^{-i omega T}) / (pi^2 - (omega T)^2).
 

@@ -37,6 +37,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
+import scipy.linalg
 
 from .parameters import VehicleTrackParameters
 
@@ -147,12 +148,21 @@ def assemble(params: VehicleTrackParameters) -> AssembledModel:
     return AssembledModel(p, mass, damping, stiffness, force)
 
 
-def static_track_deflection(model: AssembledModel, position_m: float, load_N: float) -> np.ndarray:
-    """Track displacements (q, Z_s, Z_b) under a static vertical load on the rail at x."""
+@lru_cache(maxsize=16)
+def _track_stiffness_factor(params: VehicleTrackParameters):
+    model = assemble(params)
     track = model.track_slice
+    return scipy.linalg.cho_factor(model.stiffness[track, track])
+
+
+def static_track_deflection(model: AssembledModel, position_m: float, load_N: float) -> np.ndarray:
+    """Track displacements (q, Z_s, Z_b) under a static vertical load on the rail at x.
+
+    Solved with the Cholesky factor of the (symmetric, positive definite) track stiffness, which is
+    computed once per parameter set."""
     load = np.zeros(model.dof_count - 2)
     load[: model.params.rail_mode_count] = load_N * mode_shapes(model.params, [position_m])[0]
-    return np.linalg.solve(model.stiffness[track, track], load)
+    return scipy.linalg.cho_solve(_track_stiffness_factor(model.params), load)
 
 
 def static_state(model: AssembledModel, position_m: float, surface_depth_m: float) -> np.ndarray:

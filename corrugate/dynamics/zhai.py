@@ -88,7 +88,7 @@ def _modes_for_stability(p: VehicleTrackParameters) -> tuple[np.ndarray, np.ndar
         k = scale[:, None] * (model.stiffness + k_h * np.outer(c, c)) * scale[None, :]
         eigenvalues, vectors = scipy.linalg.eigh(k)
         omega = np.sqrt(np.maximum(eigenvalues, 0.0))
-        c_modal = np.einsum("ij,ik,kj->j", vectors, scale[:, None] * model.damping * scale, vectors)
+        c_modal = np.sum(vectors * ((scale[:, None] * model.damping * scale) @ vectors), axis=0)
         omegas.append(omega)
         zetas.append(np.where(omega > 0, c_modal / (2.0 * np.maximum(omega, 1e-300)), 0.0))
     return np.concatenate(omegas), np.concatenate(zetas)
