@@ -1,0 +1,46 @@
+"""Time one wheel passage over 2 m of rail in the paper's case (Sec. 4.1: wheel 1, 22.222 m/s, Table 1
+track, 81.92 mm initial corrugation, 21 x 21 contact grid of 0.8 mm) with the `fast` contact solver.
+
+Run:  .venv/bin/python benchmarks/passage.py
+The last line is `s_per_passage=<x> steps=<n>` (target: at most 3 s here). The lines before it split the
+time into the dynamics (measured in the same run) and the contact solves, and give their ratio.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from corrugate.config import scenario_from_dict
+from corrugate.passage import passage_loads, run_passage
+from corrugate.simulation import prepare
+
+
+def main() -> None:
+    scenario = scenario_from_dict({
+        "name": "benchmark",
+        "rail": {"analysed_length_m": 2.0, "run_in_length_m": 1.0},
+        "contact": {"solver": "fast"},
+        "irregularities": [{"kind": "periodic", "wavelength_m": 0.08192}],
+    })
+    prepared = prepare(scenario)
+    setup, surface, speed = prepared.setup, prepared.initial_surface, prepared.speeds[0]
+    # warm-up on a short piece (numba compilation, caches), not timed
+    run_passage(setup, surface[:, :40], speed)
+    t0 = time.perf_counter()
+    passage_loads(setup, surface, speed)
+    t_dynamics = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    result = run_passage(setup, surface, speed)
+    t_passage = time.perf_counter() - t0
+    steps = result.load_N.size
+    print(f"dynamics_s={t_dynamics:.3f} contact_and_wear_s={t_passage - t_dynamics:.3f} "
+          f"contact_ms_per_step={1e3 * (t_passage - t_dynamics) / steps:.3f} "
+          f"passage_over_dynamics={t_passage / t_dynamics:.1f}")
+    print(f"mean_wear_nm={1e9 * np.mean(result.wear_m[10, 20:-20]):.4f} frictional_work_J={result.frictional_work_J:.2f}")
+    print(f"s_per_passage={t_passage:.3f} steps={steps}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,67 @@
+"""Rolling direction +x, and the drift of an initial periodic corrugation over passages (Sec. 4.1)
+measured by cross-correlation, with its sign."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import corrugate
+from corrugate.analysis import drift_m, surface_drift_m
+from corrugate.config import scenario_from_dict
+
+
+def _run(tmp_path, name, data):
+    scenario = scenario_from_dict(data)
+    scenario.name = name
+    return corrugate.run(scenario, tmp_path / f"{name}.h5")
+
+
+@pytest.mark.parametrize("shift_cells", [-7.3, 4.6])
+def test_drift_by_cross_correlation_recovers_a_known_shift_with_its_sign(shift_cells):
+    dx, wavelength = 0.8e-3, 0.08192
+    x = (np.arange(1000) + 0.5) * dx
+    before = np.cos(2 * np.pi * x / wavelength) + 0.3 * np.cos(6 * np.pi * x / wavelength)
+    after = np.cos(2 * np.pi * (x - shift_cells * dx) / wavelength) + 0.3 * np.cos(
+        6 * np.pi * (x - shift_cells * dx) / wavelength)
+    # tolerance 0.15 cell (0.15 % of the wavelength): the record is not a whole number of periods and the
+    # parabolic refinement of the correlation peak is biased by a tenth of a cell or so
+    assert drift_m(before, after, dx, wavelength / 2) == pytest.approx(shift_cells * dx, abs=0.15 * dx)
+
+
+def test_the_wheel_rolls_in_plus_x_and_the_load_responds_only_after_it_reaches_a_scratch(tmp_path):
+    """x_P grows by one element per step; a scratch at x0 changes the load exactly nowhere before
+    x_P reaches x0 (same inputs up to there, deterministic integration: exact equality) and clearly
+    after it (more than 100 N of a ~1-5 kN response)."""
+    base = {"rail": {"analysed_length_m": 0.4, "run_in_length_m": 0.1},
+            "dynamics": {"solve_contact": False, "overrides": {"rail_mode_count": 30}}}
+    smooth = _run(tmp_path, "smooth", base)
+    scratched = _run(tmp_path, "scratched", {**base, "irregularities": [
+        {"kind": "scratch", "start_m": 0.2, "length_m": 0.03, "depth_m": 1.0e-5}]})
+    x = scratched["contact_position_m"][0]
+    np.testing.assert_allclose(np.diff(x), 0.8e-3, rtol=1e-9)
+    assert np.all(np.diff(scratched["time_s"][0]) > 0)
+    difference = scratched["load_N"][0] - smooth["load_N"][0]
+    before = x < 0.2
+    assert np.all(difference[before] == 0.0)
+    assert np.abs(difference[x > 0.2]).max() > 100.0
+
+
+def test_drift_of_an_initial_periodic_corrugation(tmp_path):
+    """Sec. 4.1: 81.92 mm initial corrugation, b0 = 0.0005 mm, 22.222 m/s, wear scale 1000 (one
+    simulated passage = 1000 real ones, so that three passages move the profile measurably). The
+    drift of the centre-line undulation relative to the initial one is reported with its sign
+    (positive = in the rolling direction +x); it must be a small fraction of the wavelength."""
+    wavelength = 0.08192
+    r = _run(tmp_path, "drift", {
+        "passages": 3,
+        "rail": {"analysed_length_m": 0.2, "run_in_length_m": 0.2},
+        "wear": {"scale": 1000.0},
+        "irregularities": [{"kind": "periodic", "wavelength_m": wavelength}],
+    })
+    initial = r.initial_surface_depth_m
+    drifts = [surface_drift_m(initial, r["surface_depth_m"][k], 21, 0.8e-3, wavelength / 2) for k in range(3)]
+    print("drift after passages 1..3 [mm]:", [f"{1e3 * d:+.3f}" for d in drifts],
+          "peak-to-trough [um]:", [f"{1e6 * v:.4f}" for v in r["peak_to_trough_m"]])
+    assert all(abs(d) < wavelength / 4 for d in drifts)
+    assert np.all(r["peak_to_trough_m"] > 0)
