@@ -11,7 +11,6 @@ from corrugate.dynamics import (
     simulate_load_history,
     static_flexibility,
 )
-from corrugate.dynamics.frequency import load_receptance_direct
 from corrugate.dynamics.model import assemble, static_state
 from corrugate.dynamics.zhai import critical_omega_dt, substep_count
 from corrugate.errors import InputError
@@ -66,13 +65,19 @@ def test_static_deflection_against_a_winkler_beam():
 
 
 def test_receptance_by_eigenvectors_equals_the_direct_solve():
-    """The fast modal evaluation of H(f) and a dense solve per frequency agree to 1e-8 relative
-    (both are exact; the difference is roundoff in the eigen-decomposition)."""
+    """The evaluation of H(f) through the eigenvectors and a dense solve per frequency agree to
+    1e-8 relative (both are exact; the difference is roundoff in the eigen-decomposition). A
+    shorter track (40 modes, 40 sleepers over 24 m) keeps the test fast."""
     p = load_parameter_set("jin2005", {"rail_mode_count": 40, "sleeper_count": 40,
                                        "rail_length_m": 24.0})
-    f = np.array([20.0, 118.0, 380.0, 1500.0])
+    f = np.linspace(20.0, 1500.0, 40)
     np.testing.assert_allclose(
-        load_receptance(p, f, 12.3), load_receptance_direct(p, f, 12.3), rtol=1e-8
+        load_receptance(p, f, 12.3, method="eig"), load_receptance(p, f, 12.3, method="direct"),
+        rtol=1e-8,
+    )
+    np.testing.assert_allclose(
+        rail_receptance(p, f, 12.3, method="eig"), rail_receptance(p, f, 12.3, method="direct"),
+        rtol=1e-8,
     )
 
 

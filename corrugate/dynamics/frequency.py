@@ -17,8 +17,11 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
-from .model import AssembledModel, assemble, contact_stiffness_N_per_m
+from .model import assemble, contact_stiffness_N_per_m
 from .parameters import VehicleTrackParameters
+
+
+DIRECT_SOLVE_BELOW = 32
 
 
 def _linear_system(params: VehicleTrackParameters, position_m: float):
@@ -28,69 +31,57 @@ def _linear_system(params: VehicleTrackParameters, position_m: float):
     return model, c, k_h, model.stiffness + k_h * np.outer(c, c)
 
 
-def _state_matrix(model: AssembledModel, stiffness: np.ndarray) -> np.ndarray:
-    n = model.dof_count
-    inv_mass = 1.0 / model.mass[:, None]
+def _transfer(mass, damping, stiffness, vector, frequencies_Hz, method="auto") -> np.ndarray:
+    """y^T (K - omega^2 M + i omega C)^-1 y for a force distribution y, at each frequency.
+
+    `method="eig"`: through the state-space eigen-decomposition A = V diag(lambda) V^-1,
+    y^T u_hat = sum_j (y^T V)_j (V^-1 b)_j / (i omega - lambda_j), b = [0; M^-1 y];
+    `"direct"`: a dense solve per frequency; `"auto"`: direct below DIRECT_SOLVE_BELOW frequencies,
+    where it is the cheaper of the two.
+    """
+    omega = 2.0 * np.pi * np.atleast_1d(np.asarray(frequencies_Hz, dtype=float))
+    if method == "auto":
+        method = "direct" if omega.size < DIRECT_SOLVE_BELOW else "eig"
+    if method == "direct":
+        return np.array(
+            [
+                vector @ np.linalg.solve(stiffness + 1j * w * damping - w**2 * np.diag(mass), vector)
+                for w in omega
+            ]
+        )
+    n = mass.size
     state = np.zeros((2 * n, 2 * n))
     state[:n, n:] = np.eye(n)
-    state[n:, :n] = -inv_mass * stiffness
-    state[n:, n:] = -inv_mass * model.damping
-    return state
+    state[n:, :n] = -stiffness / mass[:, None]
+    state[n:, n:] = -damping / mass[:, None]
+    eigenvalues, vectors = scipy.linalg.eig(state)
+    right = np.linalg.solve(vectors, np.concatenate([np.zeros(n), vector / mass]))
+    left = vector @ vectors[:n]
+    return ((left * right)[None, :] / (1j * omega[:, None] - eigenvalues[None, :])).sum(axis=1)
 
 
 def load_receptance(
-    params: VehicleTrackParameters, frequencies_Hz, position_m: float
+    params: VehicleTrackParameters, frequencies_Hz, position_m: float, method: str = "auto"
 ) -> np.ndarray:
-    """H(f) = P_hat / r_hat [N/m], complex, of the linearised model with the wheel at x_P.
-
-    Evaluated through the state-space eigen-decomposition A = V diag(lambda) V^-1 of the linear
-    system, c . u_hat = sum_j (c^T V)_j (V^-1 b)_j / (i omega - lambda_j), b = [0; M^-1 k_H c];
-    `load_receptance_direct` solves the same system frequency by frequency (used by the tests).
-    """
+    """H(f) = P_hat / r_hat [N/m], complex, of the linearised model with the wheel at x_P:
+    H = k_H (k_H c^T D^-1 c - 1), D the dynamic stiffness with the contact spring (see `_transfer`
+    for `method`)."""
     model, c, k_h, stiffness = _linear_system(params, position_m)
-    n = model.dof_count
-    eigenvalues, vectors = scipy.linalg.eig(_state_matrix(model, stiffness))
-    b = np.concatenate([np.zeros(n), k_h * c / model.mass])
-    right = np.linalg.solve(vectors, b)
-    left = c @ vectors[:n]
-    omega = 2.0 * np.pi * np.atleast_1d(np.asarray(frequencies_Hz, dtype=float))
-    response = (left * right)[None, :] / (1j * omega[:, None] - eigenvalues[None, :])
-    return k_h * (response.sum(axis=1) - 1.0)
-
-
-def load_receptance_direct(
-    params: VehicleTrackParameters, frequencies_Hz, position_m: float
-) -> np.ndarray:
-    """The same H(f) as `load_receptance`, by a dense solve of the dynamic stiffness per frequency."""
-    model, c, k_h, stiffness = _linear_system(params, position_m)
-    result = []
-    for f in np.atleast_1d(np.asarray(frequencies_Hz, dtype=float)):
-        omega = 2.0 * np.pi * f
-        dynamic = stiffness + 1j * omega * model.damping - omega**2 * np.diag(model.mass)
-        u = np.linalg.solve(dynamic, k_h * c)
-        result.append(k_h * (c @ u - 1.0))
-    return np.asarray(result)
+    response = _transfer(model.mass, model.damping, stiffness, c, frequencies_Hz, method)
+    return k_h * (k_h * response - 1.0)
 
 
 def rail_receptance(
-    params: VehicleTrackParameters, frequencies_Hz, position_m: float
+    params: VehicleTrackParameters, frequencies_Hz, position_m: float, method: str = "auto"
 ) -> np.ndarray:
     """Point receptance Z_r(x)/F [m/N] of the track alone (no vehicle) for a force on the rail at x."""
     model = assemble(params)
     track = model.track_slice
-    y = np.zeros(model.dof_count - 2)
-    y[: params.rail_mode_count] = -model.contact_vector(position_m)[model.rail_slice]
-    mass = np.diag(model.mass[track])
-    result = []
-    for f in np.atleast_1d(np.asarray(frequencies_Hz, dtype=float)):
-        omega = 2.0 * np.pi * f
-        dynamic = (
-            model.stiffness[track, track]
-            + 1j * omega * model.damping[track, track]
-            - omega**2 * mass
-        )
-        result.append(y @ np.linalg.solve(dynamic, y))
-    return np.asarray(result)
+    y = -model.contact_vector(position_m)[track]
+    return _transfer(
+        model.mass[track], model.damping[track, track], model.stiffness[track, track], y,
+        frequencies_Hz, method,
+    )
 
 
 def half_sine_spectrum(frequencies_Hz, duration_s: float, depth_m: float) -> np.ndarray:

@@ -3,9 +3,12 @@ of the load fluctuation Delta P shows the natural frequencies of the coupled sys
 
 The wheel starts `run_in_m` before the scratch, at the static equilibrium; the scratch is centred at
 a mid-span (half a pitch after a sleeper near the start), and the record lasts `duration_s` after
-the start, which sets the frequency resolution 1 / duration_s of the spectrum. Delta P = P - W0/2
-includes the small sleeper-passing fluctuation (v / l_s and harmonics); `subtract_smooth=True`
-subtracts a passage over the smooth rail instead, leaving the response to the scratch alone.
+the start, which sets the frequency resolution 1 / duration_s of the spectrum. By default
+(`subtract_smooth=True`) the signal analysed is Delta P = P(scratch) - P(smooth rail), the same
+passage run twice: the response to the scratch alone. With `subtract_smooth=False` it is the
+paper's Delta P = P - W0/2, which also holds the start-up transient (about 120 N in the first
+0.05 s) and the sleeper-passing fluctuation (about 11 N at v / l_s), both of which can outrank the
+scratch's peaks in the spectrum when C_H is small.
 The spectrum is `linear_spectrum` (rectangular window, 2 |FFT| / N, zero padded to `n_fft`).
 """
 
@@ -25,7 +28,7 @@ from .spectrum import linear_spectrum, spectrum_peaks
 class ImpulseResult:
     history: LoadHistory
     scratch_centre_m: float
-    delta_load_N: np.ndarray  # the signal analysed: P - W0/2, or P minus the smooth-rail P
+    delta_load_N: np.ndarray  # the signal analysed: P minus the smooth-rail P, or P - W0/2
     frequency_Hz: np.ndarray
     amplitude_N: np.ndarray
     peaks_Hz: list[float]  # strongest first
@@ -40,7 +43,7 @@ def impulse_test(
     scratch_length_m: float = 0.03,
     scratch_depth_m: float = 1e-5,
     integrator: str = "zhai",
-    subtract_smooth: bool = False,
+    subtract_smooth: bool = True,
     n_fft: int = 2**16,
     peak_count: int = 5,
     min_frequency_Hz: float = 10.0,

@@ -94,11 +94,6 @@ def _modes_for_stability(p: VehicleTrackParameters) -> tuple[np.ndarray, np.ndar
     return np.concatenate(omegas), np.concatenate(zetas)
 
 
-def highest_frequency_rad_per_s(model: AssembledModel) -> float:
-    """omega_max of the model with the contact spring linearised at twice the static load."""
-    return float(_modes_for_stability(model.params)[0].max())
-
-
 def substep_count(model: AssembledModel, time_step_s: float) -> int:
     """Sub-steps per contact step that keep every mode inside the stability limit (with margin).
 

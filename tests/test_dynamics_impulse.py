@@ -1,0 +1,91 @@
+"""The impulse test of Sec. 3.3 (Fig. 5): the spectrum of Delta P over the 30 mm x 0.01 mm scratch,
+for every candidate reading of C_H and of the Table 1 masses, and against the linear analysis."""
+
+import numpy as np
+import pytest
+
+from corrugate.dynamics import impulse_load_spectrum, impulse_test, load_parameter_set, spectrum_peaks
+
+FIG5_HZ = (118.67, 271.27)
+MASSES = {"per wheel": (19600.0, 1400.0), "per wheelset halved": (9800.0, 700.0)}
+HERTZ = {"literal 1.1819e9": 1.1819e9, "1.1819e11": 1.1819e11, "Zhai 8.43e10": 8.43e10,
+         "Hertz R420/R300 9e10": 9.0e10}
+# The two strongest peaks [Hz] measured for each reading (docs/dynamics.md, Fig. 5 table).
+TABLE = {
+    ("per wheel", "literal 1.1819e9"): (71.7, 265.1),
+    ("per wheel", "1.1819e11"): (372.0, 111.4),
+    ("per wheel", "Zhai 8.43e10"): (365.2, 110.0),
+    ("per wheel", "Hertz R420/R300 9e10"): (366.6, 110.3),
+    ("per wheelset halved", "literal 1.1819e9"): (77.9, 265.0),
+    ("per wheelset halved", "1.1819e11"): (378.7, 122.1),
+    ("per wheelset halved", "Zhai 8.43e10"): (371.6, 120.8),
+    ("per wheelset halved", "Hertz R420/R300 9e10"): (373.1, 121.1),
+}
+
+
+def reading(masses: str, hertz: str):
+    mc, mw = MASSES[masses]
+    return load_parameter_set(
+        "jin2005",
+        {"car_body_mass_kg": mc, "wheel_mass_kg": mw, "hertz_coefficient_N_per_m1_5": HERTZ[hertz]},
+    )
+
+
+@pytest.fixture(scope="module")
+def results():
+    """The impulse test for all eight readings (0.5 s records, full 100-mode model: about 1 s of
+    run time each)."""
+    return {key: impulse_test(reading(*key)) for key in TABLE}
+
+
+@pytest.fixture(scope="module")
+def peaks(results):
+    """The two strongest spectral peaks of each reading."""
+    return {key: result.peaks_Hz[:2] for key, result in results.items()}
+
+
+def test_fig5_table(peaks):
+    """The measured peaks are those of the table in docs/dynamics.md (to 0.5 %, a fraction of the
+    2 Hz frequency resolution of a 0.5 s record)."""
+    for key, expected in TABLE.items():
+        np.testing.assert_allclose(peaks[key], expected, rtol=5e-3, err_msg=str(key))
+
+
+def test_no_reading_reproduces_both_fig5_peaks_and_jin2005_reproduces_one(peaks):
+    """Target: both Fig. 5 peaks within 5 %. Measured: no reading gets both (stiff contact puts the
+    rail-on-pad band edge at 365-379 Hz; only the literal, soft C_H brings a peak near 271 Hz, and
+    then the other peak falls to 72-78 Hz). The jin2005 reading (per wheelset halved, 1.1819e11)
+    has 118.67 Hz within 5 % (122.1 Hz, 2.9 %)."""
+    for key, found in peaks.items():
+        close = [min(abs(np.array(found) - f) / f) < 0.05 for f in FIG5_HZ]
+        assert not all(close), key
+    jin = impulse_test(load_parameter_set("jin2005")).peaks_Hz[:2]
+    assert jin == pytest.approx(list(peaks[("per wheelset halved", "1.1819e11")]), rel=1e-9)
+    assert min(abs(np.array(jin) - 118.67)) / 118.67 < 0.05
+
+
+@pytest.mark.parametrize("key", [("per wheelset halved", "1.1819e11"),
+                                 ("per wheelset halved", "literal 1.1819e9")])
+def test_time_domain_peaks_agree_with_the_linear_analysis(key, results):
+    """The peaks of the impulse spectrum and of |H(f) R(f)| (the load receptance of the model
+    linearised about its static state times the scratch's Fourier transform) agree within 2 %
+    (the issue's bound; measured 0.1 %); their heights within 5 % (measured 1-2 %: the moving load
+    over discrete sleepers is not in the linear analysis)."""
+    params = reading(*key)
+    result = results[key]
+    f = np.arange(5.0, 2000.0, 0.25)
+    predicted = impulse_load_spectrum(params, f, result.scratch_centre_m, 22.222, 0.5)
+    linear = spectrum_peaks(f, predicted, 2)
+    np.testing.assert_allclose(sorted(result.peaks_Hz[:2]), sorted(linear), rtol=0.02)
+    heights = np.interp(linear, result.frequency_Hz, result.amplitude_N)
+    np.testing.assert_allclose(heights, np.interp(linear, f, predicted), rtol=0.05)
+
+
+def test_raw_delta_p_is_the_load_minus_the_static_load():
+    """subtract_smooth=False analyses the paper's Delta P = P - W0/2 exactly (to roundoff)."""
+    params = load_parameter_set("jin2005")
+    raw = impulse_test(params, duration_s=0.1, subtract_smooth=False)
+    np.testing.assert_allclose(
+        raw.delta_load_N, raw.history.load_N - params.static_wheel_load_N, rtol=0, atol=1e-9
+    )
+    assert np.abs(raw.delta_load_N).max() > 1e3
