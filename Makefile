@@ -16,6 +16,10 @@ venv: $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/corrugate contact configs/contact_paper.yaml
+	mkdir -p runs
+	$(BIN)/corrugate run configs/smoke.yaml -o runs/smoke.h5 --overwrite
+	$(BIN)/corrugate info runs/smoke.h5
+	$(BIN)/python -m corrugate.plotting runs/smoke.h5 depth runs/smoke_depth.png
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

@@ -9,9 +9,12 @@ Conventions
 - Peak-to-trough depth (Fig. 9): max - min of the centre-line profile after removing its mean over the
   interior (the constant wear).
 - Drift: the shift d [m] that best maps the profile before onto the profile after, after(x) ~
-  before(x - d), found from the peak of their cross-correlation (means removed) with a parabolic
+  before(x - d), found from the peak of their cross-correlation (the Pearson coefficient over the
+  overlap at each lag, so that a profile compared with itself gives exactly 0) with a parabolic
   sub-cell refinement and |d| limited to max_lag_m (half a wavelength for a periodic profile, which
   is otherwise ambiguous). d > 0: the profile moved in the rolling direction (+x).
+- Dominant wavelength: of the strongest Fourier component of the interior centre line; `corrugate info`
+  reports the drift from the initial profile with max_lag_m = half of the initial dominant wavelength.
 - Spectral peaks: local maxima of an amplitude spectrum (the zero-frequency bin excluded), strongest first.
 """
 
@@ -56,11 +59,12 @@ def drift_m(before: np.ndarray, after: np.ndarray, dx: float, max_lag_m: float) 
     lags = np.arange(-max_lag, max_lag + 1)
     corr = np.empty(lags.size)
     for i, lag in enumerate(lags):
-        # after(x) ~ before(x - lag dx): compare b[j] with a[j - lag]
-        if lag >= 0:
-            corr[i] = np.dot(b[lag:], a[:n - lag]) / (n - lag)
-        else:
-            corr[i] = np.dot(b[:n + lag], a[-lag:]) / (n + lag)
+        # after(x) ~ before(x - lag dx): the Pearson coefficient of b[j] and a[j - lag] over their overlap
+        bb, aa = (b[lag:], a[:n - lag]) if lag >= 0 else (b[:n + lag], a[-lag:])
+        bb = bb - bb.mean()
+        aa = aa - aa.mean()
+        norm = np.sqrt(np.dot(aa, aa) * np.dot(bb, bb))
+        corr[i] = np.dot(aa, bb) / norm if norm > 0 else 0.0
     i = int(np.argmax(corr))
     shift = float(lags[i])
     if 0 < i < lags.size - 1:
@@ -100,3 +104,15 @@ def linear_spectrum(signal: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.nda
     if n % 2 == 0:
         amp[-1] /= 2.0
     return np.fft.rfftfreq(n, dt_s), amp
+
+
+def dominant_wavelength_m(surface: np.ndarray, nx: int, dx: float) -> float | None:
+    """Wavelength [m] of the strongest Fourier component of the centre-line undulation over the
+    interior, or None for a profile without undulation (e.g. a smooth rail)."""
+    line = undulation(centre_line(np.asarray(surface))[interior_slice(surface.shape[1], nx)])
+    if line.size < 4 or not np.any(line):
+        return None
+    amplitude = np.abs(np.fft.rfft(line))
+    amplitude[0] = 0.0
+    k = int(np.argmax(amplitude))
+    return None if k == 0 else float(line.size * dx / k)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .analysis import spectrum_peaks
+from .analysis import dominant_wavelength_m, spectrum_peaks, surface_drift_m
 from .store import open_results
 
 
@@ -13,6 +13,9 @@ def info_summary(path, n_peaks: int = 5) -> dict:
     r = open_results(path)
     a = r.attrs
     per_passage = []
+    nx = int(a.get("elements_x", 21))
+    dx = float(r.x_m[1] - r.x_m[0]) if r.x_m.size > 1 else 0.0
+    wavelength = dominant_wavelength_m(r.initial_surface_depth_m, nx, dx) if dx else None
     for k in range(r.complete_passages):
         peaks = spectrum_peaks(r["spectrum_frequency_Hz"][k], r["delta_load_spectrum_N"][k], n_peaks)
         delta = r["load_N"][k] - r["static_load_N"][k]
@@ -26,6 +29,9 @@ def info_summary(path, n_peaks: int = 5) -> dict:
             "delta_load_max_N": float(delta.max()) if delta.size else 0.0,
             "delta_load_min_N": float(delta.min()) if delta.size else 0.0,
             "spectrum_peaks_Hz": peaks,
+            "drift_from_initial_m": (None if wavelength is None else
+                                     surface_drift_m(r.initial_surface_depth_m, r["surface_depth_m"][k], nx, dx,
+                                                     0.5 * wavelength)),
         })
     last = per_passage[-1] if per_passage else {}
     ny, n = r.initial_surface_depth_m.shape
@@ -50,6 +56,8 @@ def info_summary(path, n_peaks: int = 5) -> dict:
         "steps_per_passage": int(r["load_N"].shape[1]) if r.complete_passages else None,
         "spectrum_peaks_Hz": last.get("spectrum_peaks_Hz", []),
         "peak_to_trough_m": last.get("peak_to_trough_m"),
+        "initial_dominant_wavelength_m": wavelength,
+        "drift_from_initial_m": last.get("drift_from_initial_m"),
         "passages": per_passage,
     }
 
@@ -63,16 +71,17 @@ def format_info(summary: dict) -> str:
         f"{summary['corrugate_version']} {summary['git_revision'][:12]}, solver {summary['solver_backend']}, "
         f"dynamics {summary['dynamics_model']}, wheel {summary['wheel']}, wear scale {summary['wear_scale']}",
         f"rail grid {g['cells_across']} x {g['cells_along']} cells of {1e3 * (g['cell_length_m'] or 0):.3g} mm "
-        f"({g['analysed_length_m']} m), {summary['steps_per_passage']} contact steps per passage",
+        f"({g['analysed_length_m']:.4g} m), {summary['steps_per_passage']} contact steps per passage",
         "",
         f"{'k':>4} {'speed m/s':>10} {'p-t depth um':>13} {'mean wear nm':>13} {'work J':>10} "
-        f"{'dP max/min kN':>16}  spectral peaks Hz",
+        f"{'dP max/min kN':>16} {'drift mm':>9}  spectral peaks Hz",
     ]
     for p in summary["passages"]:
         peaks = ", ".join(f"{f:.1f}" for f in p["spectrum_peaks_Hz"][:3])
+        drift = "-" if p["drift_from_initial_m"] is None else f"{1e3 * p['drift_from_initial_m']:+.3f}"
         lines.append(
             f"{p['passage']:>4} {p['speed_m_per_s']:>10.3f} {1e6 * p['peak_to_trough_m']:>13.5f} "
             f"{1e9 * p['mean_wear_m']:>13.4f} {p['frictional_work_J']:>10.3f} "
-            f"{1e-3 * p['delta_load_max_N']:>7.2f}/{1e-3 * p['delta_load_min_N']:<8.2f}  {peaks}"
+            f"{1e-3 * p['delta_load_max_N']:>7.2f}/{1e-3 * p['delta_load_min_N']:<8.2f} {drift:>9}  {peaks}"
         )
     return "\n".join(lines)

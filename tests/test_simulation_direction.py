@@ -27,6 +27,17 @@ def test_drift_by_cross_correlation_recovers_a_known_shift_with_its_sign(shift_c
     # tolerance 0.15 cell (0.15 % of the wavelength): the record is not a whole number of periods and the
     # parabolic refinement of the correlation peak is biased by a tenth of a cell or so
     assert drift_m(before, after, dx, wavelength / 2) == pytest.approx(shift_cells * dx, abs=0.15 * dx)
+    assert drift_m(before[:777], before[:777], dx, wavelength / 2) == 0.0, "a profile against itself: exactly 0"
+
+
+def _phase_drift(initial, surface, x, wavelength):
+    """Independent estimate: the phase of a least-squares sinusoid of the wavelength (plus a line)."""
+    basis = np.vstack([np.ones_like(x), x, np.cos(2 * np.pi * x / wavelength), np.sin(2 * np.pi * x / wavelength)]).T
+    phases = []
+    for profile in (initial, surface):
+        c = np.linalg.lstsq(basis, profile, rcond=None)[0]
+        phases.append(np.arctan2(c[3], c[2]))
+    return wavelength / (2 * np.pi) * np.angle(np.exp(1j * (phases[1] - phases[0])))
 
 
 def test_the_wheel_rolls_in_plus_x_and_the_load_responds_only_after_it_reaches_a_scratch(tmp_path):
@@ -61,7 +72,15 @@ def test_drift_of_an_initial_periodic_corrugation(tmp_path):
     })
     initial = r.initial_surface_depth_m
     drifts = [surface_drift_m(initial, r["surface_depth_m"][k], 21, 0.8e-3, wavelength / 2) for k in range(3)]
-    print("drift after passages 1..3 [mm]:", [f"{1e3 * d:+.3f}" for d in drifts],
+    sl = slice(20, 250 - 20)
+    x = r.x_m[sl]
+    phase = [_phase_drift(initial[10, sl], r["surface_depth_m"][k][10, sl], x, wavelength) for k in range(3)]
+    print("drift after passages 1..3 [mm] (+ = rolling direction): cross-correlation",
+          [f"{1e3 * d:+.4f}" for d in drifts], "sinusoid phase", [f"{1e3 * d:+.4f}" for d in phase],
           "peak-to-trough [um]:", [f"{1e6 * v:.4f}" for v in r["peak_to_trough_m"]])
+    # the two estimates agree to 25 % or 2 um: the cross-correlation's parabolic refinement is biased by a
+    # few hundredths of a cell (0.8 mm) for drifts this small
+    for d, p in zip(drifts, phase):
+        assert d == pytest.approx(p, rel=0.25, abs=2e-6)
     assert all(abs(d) < wavelength / 4 for d in drifts)
-    assert np.all(r["peak_to_trough_m"] > 0)
+    assert r["peak_to_trough_m"][2] < r["peak_to_trough_m"][0] < 2.0e-6, "Fig. 9: the depth decreases"

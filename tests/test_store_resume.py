@@ -82,10 +82,11 @@ def test_sigkill_mid_run_then_resume_equals_an_uninterrupted_run(tmp_path):
     assert killed.exists() and not partial.exists()
 
     a, b = _read(reference), _read(killed)
-    for name in ARRAYS:
-        # bit for bit: the state of passage k+1 is the stored float64 surface of passage k
-        assert a[name].shape == b[name].shape, name
-        assert np.array_equal(a[name], b[name]), f"{name} differs after kill and resume"
+    # bit for bit: the state of passage k+1 is the stored float64 surface of passage k
+    differ = {name: (a[name].shape, b[name].shape) if a[name].shape != b[name].shape
+              else float(np.max(np.abs(a[name].astype(float) - b[name].astype(float))))
+              for name in ARRAYS if not np.array_equal(a[name], b[name])}
+    assert not differ, f"arrays differ after kill and resume (max abs difference): {differ}"
     assert a["surface_depth_m"].shape[0] == 5 and np.all(a["passage_complete"] == 1)
 
 
