@@ -1,0 +1,76 @@
+"""`corrugate run` and `corrugate info` through the command line (typer's CliRunner)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import h5py
+import numpy as np
+from typer.testing import CliRunner
+
+from corrugate.cli import app
+
+ROOT = Path(__file__).resolve().parents[1]
+runner = CliRunner()
+
+TINY = """\
+name: tiny
+passages: 2
+rail: {analysed_length_m: 0.03, run_in_length_m: 0.05}
+dynamics: {overrides: {rail_mode_count: 30}}
+"""
+
+
+def test_impulse_scenario_runs_and_info_json_prints_spectrum_peaks(tmp_path):
+    """Issue 3 item 7: the Sec. 3.3 scratch through `corrugate run`, peaks in `info --json`."""
+    out = tmp_path / "impulse.h5"
+    result = runner.invoke(app, ["run", str(ROOT / "configs/paper/sec3_3_impulse.yaml"), "-o", str(out),
+                                 "--no-progress"])
+    assert result.exit_code == 0, result.stderr
+    info = runner.invoke(app, ["info", str(out), "--json"])
+    assert info.exit_code == 0, info.stderr
+    summary = json.loads(info.stdout)
+    peaks = summary["spectrum_peaks_Hz"]
+    assert isinstance(peaks, list) and len(peaks) >= 2 and all(isinstance(f, float) for f in peaks)
+    assert summary["passages"][0]["spectrum_peaks_Hz"] == peaks
+    with h5py.File(out, "r") as f:
+        freq, amp = f["spectrum_frequency_Hz"][0], f["delta_load_spectrum_N"][0]
+        # strongest first: the amplitude at each listed peak (nearest bin) does not increase down the list
+        heights = [amp[np.argmin(np.abs(freq - p))] for p in peaks]
+        assert heights == sorted(heights, reverse=True)
+        assert f.attrs["solver_backend"] == "none (dynamics only)"
+        assert np.all(f["wear_depth_m"][0] == 0.0), "dynamics only: no wear"
+        delta = f["load_N"][0] - f["static_load_N"][0]
+        assert np.abs(delta).max() > 1e3, "the 0.01 mm scratch excites a load fluctuation of kN"
+
+
+def test_run_info_passages_override_and_existing_output(tmp_path):
+    scenario = tmp_path / "tiny.yaml"
+    scenario.write_text(TINY)
+    out = tmp_path / "tiny.h5"
+    result = runner.invoke(app, ["run", str(scenario), "-o", str(out), "--passages", "1", "--no-progress"])
+    assert result.exit_code == 0, result.stderr
+    text = runner.invoke(app, ["info", str(out)])
+    assert text.exit_code == 0 and "complete, 1 of 1 passages" in text.stdout
+
+    again = runner.invoke(app, ["run", str(scenario), "-o", str(out), "--no-progress"])
+    assert again.exit_code == 2 and "output" in again.stderr and len(again.stderr.strip().splitlines()) == 1
+
+    extend = runner.invoke(app, ["run", str(scenario), "-o", str(out), "--resume", "--no-progress"])
+    assert extend.exit_code == 0, extend.stderr
+    summary = json.loads(runner.invoke(app, ["info", str(out), "--json"]).stdout)
+    assert summary["complete_passages"] == 2 and summary["run_complete"]
+    assert summary["passages"][1]["mean_wear_m"] > 0 and summary["passages"][1]["frictional_work_J"] > 0
+
+    bad_solver = runner.invoke(app, ["run", str(scenario), "-o", str(tmp_path / "x.h5"), "--solver", "magic",
+                                     "--no-progress"])
+    assert bad_solver.exit_code == 2 and "--solver" in bad_solver.stderr
+    assert not (tmp_path / "x.h5").exists() and not (tmp_path / "x.h5.partial").exists()
+
+
+def test_info_on_a_file_that_is_not_results_exits_2(tmp_path):
+    bogus = tmp_path / "bogus.h5"
+    bogus.write_text("not hdf5")
+    result = runner.invoke(app, ["info", str(bogus)])
+    assert result.exit_code == 2 and len(result.stderr.strip().splitlines()) == 1
