@@ -78,20 +78,22 @@ def critical_omega_dt(zeta) -> np.ndarray:
 
 @lru_cache(maxsize=16)
 def _modes_for_stability(p: VehicleTrackParameters) -> tuple[np.ndarray, np.ndarray]:
+    """Undamped circular frequencies and modal damping ratios of the model with the contact spring
+    linearised at twice the static load, the wheel at a mid-span in the middle of the rail.
+
+    The position hardly matters: the contact spring adds k_H Y(x) Y(x)^T to the rail modes, and
+    sum_n Y_n(x)^2 is about NM / (m_r l) anywhere away from the ends."""
     model = assemble(p)
     k_h = contact_stiffness_N_per_m(p, 2.0 * p.static_wheel_load_N)
     scale = 1.0 / np.sqrt(model.mass)
-    middle = p.sleeper_positions_m[p.sleeper_count // 2]
-    omegas, zetas = [], []
-    for x in (middle, middle + 0.5 * p.sleeper_pitch_m):
-        c = model.contact_vector(x)
-        k = scale[:, None] * (model.stiffness + k_h * np.outer(c, c)) * scale[None, :]
-        eigenvalues, vectors = scipy.linalg.eigh(k)
-        omega = np.sqrt(np.maximum(eigenvalues, 0.0))
-        c_modal = np.sum(vectors * ((scale[:, None] * model.damping * scale) @ vectors), axis=0)
-        omegas.append(omega)
-        zetas.append(np.where(omega > 0, c_modal / (2.0 * np.maximum(omega, 1e-300)), 0.0))
-    return np.concatenate(omegas), np.concatenate(zetas)
+    x = p.sleeper_positions_m[p.sleeper_count // 2] + 0.5 * p.sleeper_pitch_m
+    c = model.contact_vector(x)
+    k = scale[:, None] * (model.stiffness + k_h * np.outer(c, c)) * scale[None, :]
+    eigenvalues, vectors = scipy.linalg.eigh(k, driver="evd")
+    omega = np.sqrt(np.maximum(eigenvalues, 0.0))
+    c_modal = np.sum(vectors * ((scale[:, None] * model.damping * scale) @ vectors), axis=0)
+    zeta = np.where(omega > 0, c_modal / (2.0 * np.maximum(omega, 1e-300)), 0.0)
+    return omega, zeta
 
 
 def substep_count(model: AssembledModel, time_step_s: float) -> int:
