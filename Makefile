@@ -26,6 +26,7 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/contact.py
+	$(BIN)/python benchmarks/dynamics.py
 
 clean:
 	rm -rf $(VENV) runs/*.h5

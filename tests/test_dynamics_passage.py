@@ -70,3 +70,32 @@ def test_bad_passage_inputs_are_input_errors():
         simulate_passage(JIN, SPEED, np.zeros(10), integrator="euler")
     with pytest.raises(InputError, match="finite"):
         simulate_passage(JIN, SPEED, np.array([0.0, np.nan, 0.0]))
+
+
+def test_loss_of_contact_in_a_deep_dip():
+    """Eq. (17) with loss of contact: a 0.5 mm deep, 30 mm long dip makes the wheel leave the rail
+    (P = 0) for about 24 steps and land with about 4 times the static load. Zhai and the reference
+    agree on the number of steps without contact (within 2) and on P(t) within 2 % of the peak
+    Delta P (measured 1.4 %; 0.3 % with 2 sub-steps: the kink of max(0, .)^1.5 costs accuracy).
+    A 30 m track with 50 modes and 50 sleepers (the same mode density as jin2005) keeps the
+    reference integration to about 1 s."""
+    params = load_parameter_set(
+        "jin2005", {"rail_mode_count": 50, "rail_length_m": 30.0, "sleeper_count": 50}
+    )
+    model = assemble(params)
+    steps = int(0.05 * SPEED / STEP)
+    x = 10.0 + STEP * np.arange(steps)
+    r = scratch_depth(x, 10.5, depth_m=5e-4)
+    u0 = static_state(model, x[0], r[0])
+    v0 = (static_state(model, x[1], r[0]) - u0) / (STEP / SPEED)
+    args = (model, STEP / SPEED, x, r, u0, v0)
+    reference = integrate_reference(*args)
+    zhai = integrate_zhai(*args)
+    airborne = int(np.sum(reference == 0.0))
+    assert airborne > 10
+    assert abs(int(np.sum(zhai == 0.0)) - airborne) <= 2
+    peak = np.abs(reference - params.static_wheel_load_N).max()
+    assert peak > 2 * params.static_wheel_load_N
+    assert np.abs(zhai - reference).max() / peak < 0.02
+    two = integrate_zhai(*args, substeps=2)
+    assert np.abs(two - reference).max() / peak < 0.005
