@@ -42,11 +42,9 @@ def test_fig17_mix_has_50_trains_in_nine_classes_and_a_seeded_shuffle_is_reprodu
 
 
 def test_shipped_scenarios_validate():
-    for path in [ROOT / "configs" / "smoke.yaml", *sorted((ROOT / "configs" / "paper").glob("*.yaml"))]:
-        if path.name.startswith("contact"):
-            continue
-        if "passages" not in path.read_text() and "speed" not in path.read_text() and "rail" not in path.read_text():
-            continue  # not a corrugation scenario (e.g. a contact case)
+    paths = [ROOT / "configs" / "smoke.yaml", *sorted((ROOT / "configs" / "paper").glob("*.yaml"))]
+    assert len(paths) >= 2
+    for path in paths:
         result = runner.invoke(app, ["validate", str(path)])
         assert result.exit_code == 0, f"{path}: {result.stderr}"
 
