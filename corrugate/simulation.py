@@ -252,6 +252,8 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
             "elements_x": int(setup.grid.nx),
             "run_in_length_m": float(scenario.rail.run_in_length_m),
             "dynamics_offset_m": float(setup.dynamics_offset_m),
+            "dynamics_parameters": json.dumps(setup.dynamics_params.model_dump()
+                                              if setup.dynamics_params is not None else {}),
             "passages_requested": int(K),
         }
         writer = ResultsWriter.create(output, x=prepared.x, y=prepared.y, n_steps=prepared.n_steps,
