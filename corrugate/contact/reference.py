@@ -6,12 +6,15 @@ Tangential:  min 1/2 p A p + b p      s.t. |p_J| <= f p_3J (one friction cone pe
 
 Both are scaled to order-one numbers before they reach the solver (pressures by a reference
 pressure, lengths by the element size); the problems are built once per grid with cvxpy Parameters
-and re-solved step by step. Interior-point residue (pressures below 1e-9 of the maximum) is set to
-zero, and the approach is the mean of h + A p over the contact elements (equal there by KKT).
+and re-solved step by step. Interior-point residue (pressures below 1e-6 of the maximum; the solver
+leaves about 1e-8 on elements out of contact) is set to zero, and the approach q is the multiplier of
+the force constraint (KKT: h + A p - q = 0 where p > 0; cvxpy's dual carries the opposite sign).
 Steady rolling is the fixed point of transient steps (see ContactSolver.steady_fixed_point).
 """
 
 from __future__ import annotations
+
+import warnings
 
 import cvxpy as cp
 import numpy as np
@@ -19,11 +22,16 @@ import numpy as np
 from .influence import InfluenceKernels
 from .solution import NormalSolution, TangentialSolution
 
+# Tight gaps: the slip S = b + A p is a small residual in the slip zone, and the frictional work |S.p|
+# built from it needs the tractions to about 1e-9 of f pmax to agree with the fast solver within 1e-3.
 CLARABEL_SETTINGS = dict(tol_gap_abs=1e-10, tol_gap_rel=1e-10, tol_feas=1e-10, max_iter=400)
 
 
 def _solve(problem: cp.Problem, what: str) -> None:
-    problem.solve(solver=cp.CLARABEL, **CLARABEL_SETTINGS)
+    with warnings.catch_warnings():
+        # status OPTIMAL_INACCURATE (accepted below) comes with a UserWarning from cvxpy
+        warnings.simplefilter("ignore", UserWarning)
+        problem.solve(solver=cp.CLARABEL, **CLARABEL_SETTINGS)
     if problem.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE):
         raise RuntimeError(f"Clarabel failed on the {what} problem: {problem.status}")
 
@@ -41,7 +49,8 @@ class ClarabelNormalProblem:
         self._A_over_dx = self.A / grid.dx
         objective = 0.5 * cp.quad_form(self.pressure, cp.psd_wrap(self._A_over_dx)) * self.matrix_scale \
             + self.gap @ self.pressure
-        constraints = [self.pressure >= 0, cp.sum(self.pressure) == self.total]
+        self.force_balance = cp.sum(self.pressure) == self.total
+        constraints = [self.pressure >= 0, self.force_balance]
         self.problem = cp.Problem(cp.Minimize(objective), constraints)
 
     def solve(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
@@ -55,9 +64,8 @@ class ClarabelNormalProblem:
         self.matrix_scale.value = p_ref
         _solve(self.problem, "normal")
         p = np.asarray(self.pressure.value) * p_ref
-        p[p < 1e-9 * p.max()] = 0.0
-        contact = p > 0.0
-        approach = float(np.mean((h + self.A @ p)[contact]))
+        p[p < 1e-6 * p.max()] = 0.0
+        approach = -float(self.force_balance.dual_value) * grid.dx
         return NormalSolution(p.reshape(grid.shape), approach)
 
 

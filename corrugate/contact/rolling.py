@@ -10,8 +10,10 @@ tangential state can start from zero traction or from steady rolling.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
+from threadpoolctl import ThreadpoolController
 
 from .grid import ContactGrid, Creepage
 from .solution import forces, frictional_work_density
@@ -22,6 +24,18 @@ def quadratic_gap(grid: ContactGrid, A_per_m: float, B_per_m: float) -> np.ndarr
     """Undeformed gap h = A x^2 + B y^2 [m] at the element centres (A = 1/(2 R_x), B = 1/(2 R_y))."""
     X, Y = grid.mesh()
     return A_per_m * X**2 + B_per_m * Y**2
+
+
+@lru_cache(maxsize=1)
+def _blas_threads() -> ThreadpoolController:
+    return ThreadpoolController()
+
+
+def single_threaded_blas():
+    """The contact problems are small (a few hundred unknowns): a multi-threaded BLAS only contends for
+    the cores (a 220 x 220 Cholesky took 270 ms instead of 1 ms on a loaded 2-core machine, measured),
+    so each rolling step runs with one BLAS thread; parallelism belongs to independent runs."""
+    return _blas_threads().limit(limits=1, user_api="blas")
 
 
 @dataclass
@@ -76,6 +90,10 @@ class TransientRolling:
 
     def start_steady(self, gap_m: np.ndarray, normal_force_N: float, creepage: Creepage | None = None) -> RollingStep:
         """Set the tangential state to steady rolling for this gap and load, and return that state."""
+        with single_threaded_blas():
+            return self._start_steady(gap_m, normal_force_N, creepage)
+
+    def _start_steady(self, gap_m, normal_force_N, creepage) -> RollingStep:
         normal = self.solver.solve_normal(gap_m, normal_force_N)
         rigid_slip = self._rigid_slip_for(creepage)
         tangential = self.solver.steady(normal.pressure, rigid_slip)
@@ -84,6 +102,10 @@ class TransientRolling:
 
     def step(self, gap_m: np.ndarray, normal_force_N: float, creepage: Creepage | None = None) -> RollingStep:
         """Advance one element: solve the normal, then the transient tangential problem."""
+        with single_threaded_blas():
+            return self._step(gap_m, normal_force_N, creepage)
+
+    def _step(self, gap_m, normal_force_N, creepage) -> RollingStep:
         normal = self.solver.solve_normal(gap_m, normal_force_N)
         rigid_slip = self._rigid_slip_for(creepage)
         if self.traction is None:

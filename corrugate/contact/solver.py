@@ -61,7 +61,7 @@ class ContactSolver(ABC):
         """Steady rolling: the traction that repeats itself from one rolling step to the next."""
         return self.steady_fixed_point(pressure, rigid_slip)
 
-    #: fixed point of transient steps reached when no traction changes by more than this times f max(p_3)
+    #: fixed point of transient steps reached when no traction changes by more than this times max |p_tau|
     steady_tolerance = 1e-8
 
     def steady_fixed_point(self, pressure: np.ndarray, rigid_slip: np.ndarray,
@@ -69,14 +69,12 @@ class ContactSolver(ABC):
         """Transient steps over an unchanging contact until the traction stops changing."""
         relative_tolerance = self.steady_tolerance
         traction = np.zeros((2,) + self.grid.shape)
-        scale = self.friction * float(np.max(pressure))
-        solution = None
         for _ in range(max_steps):
             previous = self.previous_displacement(traction, pressure)
             solution = self.tangential_step(pressure, rigid_slip, previous, initial_traction=traction)
             change = float(np.abs(solution.traction - traction).max())
             traction = solution.traction
-            if change <= relative_tolerance * scale:
+            if change <= relative_tolerance * float(np.hypot(traction[0], traction[1]).max()):
                 return solution
         raise RuntimeError("transient steps did not settle to steady rolling")
 

@@ -90,21 +90,26 @@ def _apply(B, qx, qy):
 
 
 @njit(cache=True, fastmath=True)
-def _gauss_seidel(B, bound, bx, by, px, py, tolerance, max_sweeps):
+def _gauss_seidel(B, bound, bx, by, px, py, relative_tolerance, max_sweeps):
     """Block Gauss-Seidel over the contact elements in list order; (px, py) are updated in place.
 
-    Changes below a tenth of the tolerance are not applied, so converged regions cost nothing.
+    Converged when no traction changes by more than relative_tolerance times the largest traction of
+    the sweep; changes below a tenth of that are not applied, so converged regions cost nothing.
     Returns (slip x, slip y, stick, sweeps)."""
     n = bound.size
     ux, uy = _apply(B, px, py)
     sx = bx + ux
     sy = by + uy
-    skip = 0.1 * tolerance
+    scale = 0.0
+    for j in range(n):
+        scale = max(scale, np.sqrt(px[j] * px[j] + py[j] * py[j]))
     stick = np.zeros(n, dtype=np.bool_)
     sweeps = 0
     for sweep in range(max_sweeps):
         sweeps = sweep + 1
         largest = 0.0
+        skip = 0.1 * relative_tolerance * scale
+        scale = 0.0
         for j in range(n):
             dxx = B[j, 0, j]
             dyy = B[j, 2, j]
@@ -112,6 +117,7 @@ def _gauss_seidel(B, bound, bx, by, px, py, tolerance, max_sweeps):
             ry = sy[j] - dyy * py[j]
             qx, qy, sticks = _slip_element(rx, ry, dxx, dyy, bound[j])
             stick[j] = sticks
+            scale = max(scale, np.sqrt(qx * qx + qy * qy))
             dpx = qx - px[j]
             dpy = qy - py[j]
             change = max(abs(dpx), abs(dpy))
@@ -124,7 +130,7 @@ def _gauss_seidel(B, bound, bx, by, px, py, tolerance, max_sweeps):
             for k in range(n):  # the coefficients are symmetric: row j is column j
                 sx[k] += row[0, k] * dpx + row[1, k] * dpy
                 sy[k] += row[1, k] * dpx + row[2, k] * dpy
-        if largest <= tolerance:
+        if largest <= relative_tolerance * scale:
             break
     return sx, sy, stick, sweeps
 
@@ -151,7 +157,7 @@ class GaussSeidelTangentialSolver:
         self.kernels = kernels
         self.grid = kernels.grid
         self.friction = friction
-        self.relative_tolerance = relative_tolerance  # of f max(p_3): 1e-3 of the agreement required
+        self.relative_tolerance = relative_tolerance  # of max |p_tau|: 1e-3 of the agreement required
         self.max_sweeps = max_sweeps
         self.last_sweeps = 0
         self._kt = tuple(np.ascontiguousarray(k.T) for k in (kernels.xx, kernels.yy, kernels.xy))
@@ -211,8 +217,7 @@ class GaussSeidelTangentialSolver:
             px, py = np.zeros(iy.size), np.zeros(iy.size)
         else:
             px, py = initial_traction[0, iy, ix].copy(), initial_traction[1, iy, ix].copy()
-        sx, sy, stick, sweeps = _gauss_seidel(B, bound, bx, by, px, py, self.relative_tolerance * bound.max(),
-                                              self.max_sweeps)
+        sx, sy, stick, sweeps = _gauss_seidel(B, bound, bx, by, px, py, self.relative_tolerance, self.max_sweeps)
         self.last_sweeps = sweeps
         traction[0, iy, ix], traction[1, iy, ix] = px, py
         slip[0, iy, ix], slip[1, iy, ix] = np.where(stick, 0.0, sx), np.where(stick, 0.0, sy)

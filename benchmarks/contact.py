@@ -1,0 +1,63 @@
+"""Time the paper's 21 x 21 transient contact case (30 steps from zero traction, creepages of Eq. 2,
+Fn = 102.9 kN cos(delta)) with the fast and the Clarabel backends in the same run.
+
+    .venv/bin/python benchmarks/contact.py [--clarabel-steps 10] [--repeats 5]
+
+A step is one normal and one tangential solve. The fast backend runs the whole case `repeats` times
+(after a warm-up that compiles the numba kernels) and its median per-step time is taken; Clarabel runs
+the first `clarabel-steps` steps once (its time per step hardly varies). Also printed, for the fast
+backend: a passage-like sequence (start from steady rolling, load varying by 5% at 271 Hz as in Eq. 18).
+The last line is `fast_ms_per_step=<x> clarabel_ms_per_step=<y> ratio=<y/x>`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+
+from corrugate.contact import ContactGrid, Creepage, Material, TransientRolling, make_solver, quadratic_gap
+
+GRID = ContactGrid(21, 21, 0.8e-3, 0.8e-3)
+MATERIAL = Material(7.8125e10, 0.3)
+CREEPAGE = Creepage(-0.002541, -0.001742, -0.124)
+FORCE = 102.9e3 * np.cos(np.radians(3.03))
+SPEED = 22.222
+GAP = quadratic_gap(GRID, 1 / (2 * 0.42), 1 / (2 * 0.30))
+
+
+def time_steps(backend: str, n_steps: int, loads=None, start_steady: bool = False) -> float:
+    """Seconds per step for n_steps transient steps of a fresh rolling sequence."""
+    rolling = TransientRolling(make_solver(backend, GRID, MATERIAL, 0.3), CREEPAGE, GRID.dx, SPEED)
+    loads = np.full(n_steps, FORCE) if loads is None else loads
+    if start_steady:
+        rolling.start_steady(GAP, loads[0])
+    start = time.perf_counter()
+    for k in range(n_steps):
+        rolling.step(GAP, loads[k])
+    return (time.perf_counter() - start) / n_steps
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--clarabel-steps", type=int, default=10)
+    parser.add_argument("--repeats", type=int, default=5)
+    args = parser.parse_args()
+
+    time_steps("fast", 30)  # compile the numba kernels (cached on disk after the first run)
+    fast = statistics.median(time_steps("fast", 30) for _ in range(args.repeats))
+    clarabel = time_steps("clarabel", args.clarabel_steps)
+    t = np.arange(2000) * GRID.dx / SPEED
+    varying = FORCE * (1 + 0.05 * np.sin(2 * np.pi * 271.0 * t))
+    passage_like = statistics.median(time_steps("fast", 2000, varying, start_steady=True) for _ in range(3))
+    print(f"paper case, 30 transient steps from zero traction: fast {fast * 1e3:.3f} ms/step "
+          f"(median of {args.repeats}), clarabel {clarabel * 1e3:.1f} ms/step ({args.clarabel_steps} steps)")
+    print(f"passage-like, 2000 steps from steady rolling, load 1 + 0.05 sin(2 pi 271 Hz t): "
+          f"fast {passage_like * 1e3:.3f} ms/step")
+    print(f"fast_ms_per_step={fast * 1e3:.4f} clarabel_ms_per_step={clarabel * 1e3:.2f} ratio={clarabel / fast:.1f}")
+
+
+if __name__ == "__main__":
+    main()
