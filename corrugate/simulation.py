@@ -261,7 +261,7 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
                                       attrs=attrs)
         first, surface = 0, prepared.initial_surface.copy()
         fresh = True
-    writer.f.attrs["passages_requested"] = int(K)
+    writer.set_attrs(passages_requested=int(K))
     nx = setup.grid.nx
     cell_area = setup.grid.dx * setup.grid.dy
     progress.run_started(first, K)
@@ -283,8 +283,7 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
             }, metrics)
             progress.passage_finished(k, metrics)
     except BaseException:
-        complete = int(writer.f.attrs.get("complete_passages", 0))
-        writer.close()
+        complete = writer.complete_passages
         if fresh and complete == 0 and part.exists():
             part.unlink()  # nothing of value written: leave no file behind
         raise

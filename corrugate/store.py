@@ -82,9 +82,18 @@ def _variable(f, name, dims, shape, units, dtype="f8", long_name=""):
 class ResultsWriter:
     """Appends passages to a partial results file; see the module docstring."""
 
-    def __init__(self, final_path: Path, handle: h5py.File):
+    def __init__(self, final_path: Path, complete_passages: int):
         self.final_path = Path(final_path)
-        self.f = handle
+        self.part = partial_path(final_path)
+        self.complete_passages = complete_passages
+
+    def _open(self) -> h5py.File:
+        return h5py.File(self.part, "r+")
+
+    def set_attrs(self, **attrs) -> None:
+        with self._open() as f:
+            for key, value in attrs.items():
+                f.attrs[key] = value
 
     # ---------------------------------------------------------------- creation and resumption
     @classmethod
@@ -123,8 +132,8 @@ class ResultsWriter:
             _variable(f, name, ("passage",), (0,), units)
         _variable(f, "passage_complete", ("passage",), (0,), "", dtype="i1",
                   long_name="1 once the passage is completely written")
-        f.flush()
-        return cls(final_path, f)
+        f.close()
+        return cls(final_path, 0)
 
     @classmethod
     def resume(cls, final_path: Path, scenario_sha256: str) -> tuple["ResultsWriter", int, np.ndarray]:
@@ -158,17 +167,23 @@ class ResultsWriter:
         f["passage"].resize((n_complete,))
         f.attrs["complete_passages"] = n_complete
         f.attrs["run_complete"] = 0
-        f.flush()
         if n_complete:
-            surface = f["surface_depth_m"][n_complete - 1]
+            surface = np.array(f["surface_depth_m"][n_complete - 1])
         else:
-            surface = f["initial_surface_depth_m"][...]
-        return cls(final_path, f), n_complete, np.array(surface)
+            surface = np.array(f["initial_surface_depth_m"][...])
+        f.close()
+        return cls(final_path, n_complete), n_complete, surface
 
     # ---------------------------------------------------------------- appending
     def append(self, k: int, arrays: dict, scalars: dict) -> None:
-        """Write passage index k (0-based), then set its completion marker."""
-        f = self.f
+        """Write passage index k (0-based), then set its completion marker. The file is open only
+        while a passage is written, so a crash during the computation cannot damage it."""
+        with self._open() as f:
+            self._append(f, k, arrays, scalars)
+        self.complete_passages = k + 1
+
+    @staticmethod
+    def _append(f: h5py.File, k: int, arrays: dict, scalars: dict) -> None:
         n = k + 1
         for name in _passage_variables(f):
             f[name].resize(n, axis=0)
@@ -187,25 +202,16 @@ class ResultsWriter:
         f.flush()
 
     def finish(self, passages_requested: int) -> Path:
-        """Mark the run complete if all requested passages are written, close and move into place."""
-        f = self.f
-        done = int(f.attrs["complete_passages"]) >= passages_requested
-        f.attrs["passages_requested"] = passages_requested
+        """Mark the run complete if all requested passages are written and move it into place."""
+        done = self.complete_passages >= passages_requested
+        with self._open() as f:
+            f.attrs["passages_requested"] = passages_requested
+            if done:
+                f.attrs["run_complete"] = 1
         if done:
-            f.attrs["run_complete"] = 1
-        f.flush()
-        f.close()
-        part = partial_path(self.final_path)
-        if done:
-            os.replace(part, self.final_path)
+            os.replace(self.part, self.final_path)
             return self.final_path
-        return part
-
-    def close(self) -> None:
-        try:
-            self.f.close()
-        except Exception:  # noqa: BLE001 - already closed
-            pass
+        return self.part
 
 
 def _passage_variables(f: h5py.File) -> list[str]:
