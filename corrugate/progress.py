@@ -10,12 +10,17 @@ LONG_PASSAGE_STEPS = 500
 
 
 class RichProgress(Progress):
-    def __init__(self, bar):
-        self.bar = bar
+    """Starts its bar only when the run starts, so that errors found before print no bar."""
+
+    def __init__(self, make_bar):
+        self.make_bar = make_bar
+        self.bar = None
         self.passage_task = None
         self.step_task = None
 
     def run_started(self, first_passage: int, passages: int) -> None:
+        self.bar = self.make_bar()
+        self.bar.start()
         self.passage_task = self.bar.add_task("passages", total=passages, completed=first_passage)
 
     def passage_started(self, k: int, passages: int, speed_m_per_s: float, n_steps: int) -> None:
@@ -41,7 +46,13 @@ def make_progress(enabled: bool = True):
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress as Bar, TextColumn, TimeElapsedColumn
 
-    bar = Bar(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-              console=Console(stderr=True), transient=False)
-    with bar:
-        yield RichProgress(bar)
+    def make_bar():
+        return Bar(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                   console=Console(stderr=True), transient=False)
+
+    progress = RichProgress(make_bar)
+    try:
+        yield progress
+    finally:
+        if progress.bar is not None:
+            progress.bar.stop()
