@@ -75,6 +75,11 @@ def test_sigkill_mid_run_then_resume_equals_an_uninterrupted_run(tmp_path):
     assert 2 <= done < 5, f"killed mid-run: {done} passages complete"
     with h5py.File(partial, "r") as f:
         assert int(f.attrs["run_complete"]) == 0
+    from corrugate import open_results
+
+    interrupted = open_results(partial)
+    assert interrupted.complete_passages == done and not interrupted.run_complete
+    assert interrupted["surface_depth_m"].shape[0] == done, "only marked passages are read"
 
     proc = _cli("run", str(scenario), "-o", str(killed), "--resume", "--no-progress")
     out, err = proc.communicate(timeout=300)
