@@ -89,3 +89,12 @@ def test_raw_delta_p_is_the_load_minus_the_static_load():
         raw.delta_load_N, raw.history.load_N - params.static_wheel_load_N, rtol=0, atol=1e-9
     )
     assert np.abs(raw.delta_load_N).max() > 1e3
+
+
+def test_jin2005_fig5_reproduces_both_peaks():
+    """The set jin2005_fig5 (jin2005 with a whole sleeper's mass, 251 kg, under each rail) puts
+    both impulse peaks within 5 % of Fig. 5 (the issue's target; measured 119.0 Hz, +0.3 %, and
+    282.9 Hz, +4.3 %)."""
+    found = np.array(impulse_test(load_parameter_set("jin2005_fig5")).peaks_Hz[:2])
+    for target in FIG5_HZ:
+        assert np.min(np.abs(found - target)) / target < 0.05, (found, target)

@@ -42,3 +42,10 @@ def test_bad_values_and_unknown_sets_are_input_errors():
     with pytest.raises(InputError) as error:
         load_parameter_set("no_such_set")
     assert error.value.field == "parameter_set" and "jin2005" in error.value.problem
+
+
+def test_a_set_with_a_base_changes_only_its_own_fields():
+    """jin2005_fig5 is jin2005 with the sleeper mass of a whole sleeper (exact copies otherwise)."""
+    base, fig5 = load_parameter_set("jin2005"), load_parameter_set("jin2005_fig5")
+    assert fig5.sleeper_mass_kg == 2 * base.sleeper_mass_kg == 251.0
+    assert fig5.model_copy(update={"sleeper_mass_kg": base.sleeper_mass_kg}) == base

@@ -1,8 +1,9 @@
 """Named parameter sets of the vertical vehicle-track model (paper Sec. 3.3, Table 1).
 
 A parameter set is a YAML file `corrugate/parameters/<name>.yaml` whose `parameters` mapping holds
-every field of `VehicleTrackParameters` in SI units (the unit is in the field name). Its `reference`
-and `notes` document where each value comes from. A scenario refers to a set by name and may
+every field of `VehicleTrackParameters` in SI units (the unit is in the field name), or, with
+`base: <other set>`, the fields that differ from that set. Its `reference` and `notes` document
+where each value comes from. A scenario refers to a set by name and may
 override single fields:
 
     track: {parameter_set: jin2005, overrides: {hertz_coefficient_N_per_m1_5: 1.1819e9}}
@@ -93,6 +94,14 @@ def available_parameter_sets() -> list[str]:
     return sorted(f.name[: -len(".yaml")] for f in files if f.name.endswith(".yaml"))
 
 
+def _set_values(name: str) -> dict:
+    """The `parameters` of a set; a set with `base: <name>` starts from that set's values."""
+    document = yaml.safe_load(_parameter_dir().joinpath(f"{name}.yaml").read_text())
+    values = _set_values(document["base"]) if "base" in document else {}
+    values.update(document["parameters"])
+    return values
+
+
 def load_parameter_set(
     name: str = "jin2005", overrides: dict | None = None
 ) -> VehicleTrackParameters:
@@ -103,8 +112,7 @@ def load_parameter_set(
     names = available_parameter_sets()
     if name not in names:
         raise InputError("parameter_set", f"unknown parameter set {name!r}; available: {names}")
-    text = _parameter_dir().joinpath(f"{name}.yaml").read_text()
-    values = dict(yaml.safe_load(text)["parameters"])
+    values = _set_values(name)
     for key, value in (overrides or {}).items():
         if key not in VehicleTrackParameters.model_fields:
             raise InputError(

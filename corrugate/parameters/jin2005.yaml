@@ -16,7 +16,10 @@ notes:
     about 9e10; the literal value would compress the contact by 2 mm under W0/2). With it the
     impulse test of Sec. 3.3 gives its second-strongest peak at 122 Hz (Fig. 5: 118.67 Hz, 3 %)
     but its strongest at 379 Hz, not 271.27 Hz; no reading of C_H and the masses gives both
-    (docs/dynamics.md).
+    (docs/dynamics.md). The set jin2005_fig5 (a whole sleeper's mass under each rail) does.
+  sleeper_mass: >-
+    Ms = 125.5 kg as printed, half a sleeper as the text says (see jin2005_fig5 for the reading
+    with a whole sleeper, 251 kg, which reproduces Fig. 5).
   sleeper_positions: >-
     N = 100 sleepers at x_i = 0.3 + 0.6 i m (i = 0..99), symmetric in the 60 m rail. With the
     reading x_i = 0.6 i (i = 1..99) the 100th rail mode has a node at every sleeper, is not held
