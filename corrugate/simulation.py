@@ -228,6 +228,14 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
     if resume:
         writer, first, surface = ResultsWriter.resume(output, digest)
         fresh = False
+        import h5py
+
+        with h5py.File(writer.part, "r") as f:
+            history = json.loads(f.attrs.get("resumed", "[]"))
+        history.append({"after_passages": first, "command_line": command_line if command_line is not None
+                        else " ".join(sys.argv),
+                        "utc": datetime.now(timezone.utc).isoformat(timespec="seconds")})
+        writer.set_attrs(resumed=json.dumps(history))
     else:
         for p in (output, part):
             if p.exists():

@@ -19,7 +19,8 @@ Layout (netCDF-4 compatible: every dimension is an HDF5 dimension scale, every a
 
 Root attributes: corrugate_version, git_revision, scenario_yaml, scenario_sha256, solver_backend,
 package_versions (JSON), command_line, wear_scale, wheel, created_utc, passages_requested,
-complete_passages, run_complete.
+complete_passages, run_complete, dynamics_parameters (JSON), resumed (JSON list of the resumptions:
+after how many passages, command line, time).
 
 Crash safety: a run writes `NAME.h5.partial`; passage k's arrays are written and flushed before its
 marker is set and flushed, so a passage counts only once its marker is 1. Only when all requested
