@@ -78,7 +78,7 @@ def format_info(summary: dict) -> str:
     ]
     for p in summary["passages"]:
         peaks = ", ".join(f"{f:.1f}" for f in p["spectrum_peaks_Hz"][:3])
-        drift = "-" if p["drift_from_initial_m"] is None else f"{1e3 * p['drift_from_initial_m']:+.3f}"
+        drift = "-" if p["drift_from_initial_m"] is None else f"{1e3 * p['drift_from_initial_m']:+.2e}"
         lines.append(
             f"{p['passage']:>4} {p['speed_m_per_s']:>10.3f} {1e6 * p['peak_to_trough_m']:>13.5g} "
             f"{1e9 * p['mean_wear_m']:>13.4f} {p['frictional_work_J']:>10.3f} "
