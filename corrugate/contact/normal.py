@@ -5,15 +5,18 @@ e = h + A p - q >= 0, p >= 0, e p = 0: the deformed gap e vanishes where the pre
 For a trial contact set C the equalities A_CC p_C - q = -h_C, A0 sum(p_C) = P are linear; elements
 with negative pressure leave C and elements with negative gap join it, until both conditions hold
 (Kalker's NORM, Kalker 1990 Sec. 5.2). A rolling contact changes its contact set rarely from one step
-to the next, so the Cholesky factor of A_CC is kept and reused while the set is unchanged. If the
+to the next, so the Cholesky factors of the last contact sets are kept and reused. If the
 active set cycles, the solver falls back to Polonsky and Keer's bound-constrained conjugate gradients
 (Wear 231 (1999) 206), which always converges.
 """
 
 from __future__ import annotations
 
+from collections import OrderedDict
+
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve
+from scipy.linalg.lapack import dpotrs
 
 from .grid import ContactGrid
 from .solution import NormalSolution
@@ -21,8 +24,23 @@ from .solution import NormalSolution
 MAX_ACTIVE_SET_ITERATIONS = 60
 
 
+class _ContactSetFactor:
+    """What one trial contact set needs: its elements, the Cholesky factor of A_CC, A_CC^-1 1, and the
+    coefficients from the set to the elements outside it (for the gap check)."""
+
+    def __init__(self, A: np.ndarray, active: np.ndarray):
+        self.inside = np.flatnonzero(active)
+        self.outside = np.flatnonzero(~active)
+        self.factor = cho_factor(A[np.ix_(self.inside, self.inside)], lower=True, check_finite=False)
+        self.ones_solution = cho_solve(self.factor, np.ones(self.inside.size), check_finite=False)
+        self.ones_sum = float(self.ones_solution.sum())
+        self.outside_from_inside = A[np.ix_(self.outside, self.inside)]
+
+
 class ActiveSetNormalSolver:
-    """Solves the normal problem on a fixed grid; keeps the last contact set and its factor."""
+    """Solves the normal problem on a fixed grid; keeps the factors of the last contact sets."""
+
+    CACHED_CONTACT_SETS = 32
 
     def __init__(self, grid: ContactGrid, normal_matrix: np.ndarray, gap_tolerance: float = 1e-12):
         self.grid = grid
@@ -30,28 +48,17 @@ class ActiveSetNormalSolver:
         self.area = grid.element_area
         self.gap_tolerance = gap_tolerance  # [m], far below the displacements of interest (1e-6 m)
         self._active: np.ndarray | None = None
-        self._factor_key: bytes | None = None
-        self._factor = None
-        self._ones_solution: np.ndarray | None = None
+        self._factors: OrderedDict[bytes, _ContactSetFactor] = OrderedDict()
 
-    def _factorise(self, active: np.ndarray) -> None:
+    def _factor_for(self, active: np.ndarray) -> _ContactSetFactor:
         key = active.tobytes()
-        if key == self._factor_key:
-            return
-        idx = np.flatnonzero(active)
-        self._factor = cho_factor(self.A[np.ix_(idx, idx)], lower=True, check_finite=False)
-        self._ones_solution = cho_solve(self._factor, np.ones(idx.size), check_finite=False)
-        self._factor_key = key
-
-    def _solve_on(self, active: np.ndarray, h: np.ndarray, force: float) -> tuple[np.ndarray, float]:
-        self._factorise(active)
-        idx = np.flatnonzero(active)
-        y_h = cho_solve(self._factor, h[idx], check_finite=False)
-        y_1 = self._ones_solution
-        approach = (force / self.area + y_h.sum()) / y_1.sum()
-        p = np.zeros_like(h)
-        p[idx] = approach * y_1 - y_h
-        return p, approach
+        if key in self._factors:
+            self._factors.move_to_end(key)
+        else:
+            if len(self._factors) >= self.CACHED_CONTACT_SETS:
+                self._factors.popitem(last=False)
+            self._factors[key] = _ContactSetFactor(self.A, active)
+        return self._factors[key]
 
     def solve(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
         h = np.asarray(gap, dtype=float).reshape(-1)
@@ -63,17 +70,21 @@ class ActiveSetNormalSolver:
         for _ in range(MAX_ACTIVE_SET_ITERATIONS):
             if not active.any():
                 active[np.argmin(h)] = True
-            p, approach = self._solve_on(active, h, normal_force)
-            negative = active & (p < 0.0)
-            if negative.any():
-                active &= ~negative
+            f = self._factor_for(active)
+            y_h = dpotrs(f.factor[0], h[f.inside], lower=1)[0]  # cho_solve without its wrapper cost
+            approach = (normal_force / self.area + y_h.sum()) / f.ones_sum
+            p_inside = approach * f.ones_solution - y_h
+            if (p_inside < 0.0).any():
+                active[f.inside[p_inside < 0.0]] = False
                 continue
-            deformed_gap = h + self.A @ p - approach
-            penetrating = ~active & (deformed_gap < -self.gap_tolerance)
+            deformed_gap = h[f.outside] + f.outside_from_inside @ p_inside - approach
+            penetrating = deformed_gap < -self.gap_tolerance
             if penetrating.any():
-                active |= penetrating
+                active[f.outside[penetrating]] = True
                 continue
             self._active = active
+            p = np.zeros_like(h)
+            p[f.inside] = p_inside
             return NormalSolution(p.reshape(self.grid.shape), float(approach))
         self._active = None
         return polonsky_keer(self.A, h, normal_force, self.area, self.grid)

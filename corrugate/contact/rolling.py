@@ -9,6 +9,7 @@ tangential state can start from zero traction or from steady rolling.
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -26,16 +27,30 @@ def quadratic_gap(grid: ContactGrid, A_per_m: float, B_per_m: float) -> np.ndarr
     return A_per_m * X**2 + B_per_m * Y**2
 
 
+_blas_limited = False
+
+
 @lru_cache(maxsize=1)
 def _blas_threads() -> ThreadpoolController:
     return ThreadpoolController()
 
 
+@contextmanager
 def single_threaded_blas():
     """The contact problems are small (a few hundred unknowns): a multi-threaded BLAS only contends for
     the cores (a 220 x 220 Cholesky took 270 ms instead of 1 ms on a loaded 2-core machine, measured),
-    so each rolling step runs with one BLAS thread; parallelism belongs to independent runs."""
-    return _blas_threads().limit(limits=1, user_api="blas")
+    so rolling steps run with one BLAS thread; parallelism belongs to independent runs. Nested uses
+    cost nothing: wrap a whole passage once and the steps inside skip the switch."""
+    global _blas_limited
+    if _blas_limited:
+        yield
+        return
+    with _blas_threads().limit(limits=1, user_api="blas"):
+        _blas_limited = True
+        try:
+            yield
+        finally:
+            _blas_limited = False
 
 
 @dataclass

@@ -20,6 +20,8 @@ by a factor of four here, measured).
 
 from __future__ import annotations
 
+from collections import OrderedDict
+
 import numpy as np
 from numba import njit
 
@@ -59,18 +61,34 @@ def _slip_element(rx, ry, dxx, dyy, bound):
 
 
 @njit(cache=True)
-def gather_blocks(ktxx, ktyy, ktxy, ny, nx, iy, ix, jy, jx, shift_x):
-    """B[c, :, a] = (A_xx, A_xy, A_yy) from source element c to field element a (field moved shift_x
-    elements in x): row c holds everything one source element's change touches, contiguously."""
-    B = np.empty((jy.size, 3, iy.size))
-    for c in range(jy.size):
-        for a in range(iy.size):
-            kx = ix[a] - jx[c] + nx + shift_x
-            ky = iy[a] - jy[c] + ny - 1
+def gather_blocks(ktxx, ktyy, ktxy, ny, nx, iy, ix):
+    """B[c, :, a] = (A_xx, A_xy, A_yy) from element c to element a of the list: row c holds everything
+    one element's change touches, contiguously (the coefficients are symmetric)."""
+    n = iy.size
+    B = np.empty((n, 3, n))
+    for c in range(n):
+        for a in range(n):
+            kx = ix[a] - ix[c] + nx
+            ky = iy[a] - iy[c] + ny - 1
             B[c, 0, a] = ktxx[kx, ky]
             B[c, 1, a] = ktxy[kx, ky]
             B[c, 2, a] = ktyy[kx, ky]
     return B
+
+
+@njit(cache=True)
+def _displacement_at(ktxx, ktyy, ktxy, ny, nx, fy, fx, shift_x, sy, sx, qx, qy):
+    """Displacement difference at the field elements (fy, fx) moved shift_x elements along x, from the
+    tractions (qx, qy) on the source elements (sy, sx), straight from the Toeplitz kernels."""
+    ux = np.zeros(fy.size)
+    uy = np.zeros(fy.size)
+    for a in range(fy.size):
+        for c in range(sy.size):
+            kx = fx[a] - sx[c] + nx + shift_x
+            ky = fy[a] - sy[c] + ny - 1
+            ux[a] += ktxx[kx, ky] * qx[c] + ktxy[kx, ky] * qy[c]
+            uy[a] += ktxy[kx, ky] * qx[c] + ktyy[kx, ky] * qy[c]
+    return ux, uy
 
 
 @njit(cache=True, fastmath=True)
@@ -227,8 +245,23 @@ class ContactElements:
         return self.iy.size
 
 
+class _LastStep:
+    """The traction a step returned and the displacement difference A p it produces on its contact."""
+
+    def __init__(self, traction: np.ndarray, displacement: np.ndarray, contact: np.ndarray):
+        self.traction = traction
+        self.displacement = displacement
+        self.contact = contact
+
+
 class GaussSeidelTangentialSolver:
-    """Transient tangential step by block Gauss-Seidel over the contact elements."""
+    """Transient tangential step by block Gauss-Seidel over the contact elements.
+
+    u' needs no influence-coefficient product in a rolling sequence: the Gauss-Seidel slip carries
+    A p of the previous step on its contact elements, and u'(J) is that displacement at the element one
+    ahead of J; only elements whose neighbour ahead was out of contact are summed from the kernels."""
+
+    CACHED_CONTACT_SETS = 32
 
     def __init__(self, kernels: InfluenceKernels, friction: float,
                  relative_tolerance: float = 1e-6, max_sweeps: int = 10000, anderson_memory: int = 4):
@@ -240,40 +273,46 @@ class GaussSeidelTangentialSolver:
         self.anderson_memory = anderson_memory
         self.last_sweeps = 0
         self._kt = tuple(np.ascontiguousarray(k.T) for k in (kernels.xx, kernels.yy, kernels.xy))
-        self._elements: dict[bytes, ContactElements] = {}
-        self._blocks: dict[tuple[bytes, bytes, int], np.ndarray] = {}
+        self._blocks: OrderedDict[bytes, tuple[ContactElements, np.ndarray]] = OrderedDict()
+        self._last: _LastStep | None = None
 
-    def _element_list(self, mask: np.ndarray) -> ContactElements:
-        key = mask.tobytes()
-        if key not in self._elements:
-            if len(self._elements) >= 8:
-                self._elements.pop(next(iter(self._elements)))
-            self._elements[key] = ContactElements(mask)
-        return self._elements[key]
-
-    def _coefficients(self, field: np.ndarray, source: np.ndarray, shift_x: int):
-        """Dense coefficient blocks from the source to the field elements, kept for the last few element
-        sets (a rolling contact keeps its contact set for many steps)."""
-        key = (field.tobytes(), source.tobytes(), shift_x)
-        f, s = self._element_list(field), self._element_list(source)
-        if key not in self._blocks:
-            if len(self._blocks) >= 4:
-                self._blocks.pop(next(iter(self._blocks)))
+    def _contact_blocks(self, contact: np.ndarray) -> tuple[ContactElements, np.ndarray]:
+        """The ordered contact elements and their coefficient blocks, kept for the last contact sets
+        (a rolling contact under a fluctuating load cycles through a few sets)."""
+        key = contact.tobytes()
+        if key in self._blocks:
+            self._blocks.move_to_end(key)
+        else:
+            if len(self._blocks) >= self.CACHED_CONTACT_SETS:
+                self._blocks.popitem(last=False)
+            el = ContactElements(contact)
             g = self.grid
-            self._blocks[key] = gather_blocks(*self._kt, g.ny, g.nx, f.iy, f.ix, s.iy, s.ix, shift_x)
-        return f, s, self._blocks[key]
+            self._blocks[key] = (el, gather_blocks(*self._kt, g.ny, g.nx, el.iy, el.ix))
+        return self._blocks[key]
 
     def previous_displacement(self, traction: np.ndarray, at: np.ndarray) -> np.ndarray:
         """u' (2, ny, nx) on the elements in `at`: the displacement that the previous step's traction
         produces one element ahead (Eq. 3), zero elsewhere."""
-        u = np.zeros((2,) + self.grid.shape)
-        loaded = np.any(traction != 0.0, axis=0)
-        if not loaded.any() or not at.any():
+        g = self.grid
+        u = np.zeros((2,) + g.shape)
+        last = self._last
+        carried = last is not None and last.traction is traction
+        fy, fx = np.nonzero(at)
+        jy, jx = np.nonzero(last.contact if carried else np.any(traction != 0.0, axis=0))
+        if fy.size == 0 or jy.size == 0:
             return u
-        field, source, B = self._coefficients(at, loaded, 1)
-        ux, uy = _apply(B, traction[0, source.iy, source.ix], traction[1, source.iy, source.ix])
-        u[0, field.iy, field.ix] = ux
-        u[1, field.iy, field.ix] = uy
+        missing = np.ones(fy.size, dtype=bool)
+        if carried:
+            ahead = fx + 1
+            known = ahead < g.nx
+            known[known] = last.contact[fy[known], ahead[known]]
+            u[:, fy[known], fx[known]] = last.displacement[:, fy[known], ahead[known]]
+            missing = ~known
+        if missing.any():
+            my, mx = fy[missing].astype(np.int64), fx[missing].astype(np.int64)
+            ux, uy = _displacement_at(*self._kt, g.ny, g.nx, my, mx, 1, jy.astype(np.int64), jx.astype(np.int64),
+                                      traction[0, jy, jx], traction[1, jy, jx])
+            u[0, my, mx], u[1, my, mx] = ux, uy
         return u
 
     def step(self, pressure: np.ndarray, rigid_slip: np.ndarray, previous_displacement: np.ndarray,
@@ -286,8 +325,9 @@ class GaussSeidelTangentialSolver:
         slip = np.zeros((2,) + g.shape)
         stick_grid = np.zeros(g.shape, dtype=bool)
         if not contact.any():
+            self._last = None
             return TangentialSolution(traction, slip, stick_grid)
-        el, _, B = self._coefficients(contact, contact, 0)
+        el, B = self._contact_blocks(contact)
         iy, ix = el.iy, el.ix
         bound = bound_grid[iy, ix]
         bx = rigid_slip[0, iy, ix] - previous_displacement[0, iy, ix]
@@ -302,4 +342,7 @@ class GaussSeidelTangentialSolver:
         traction[0, iy, ix], traction[1, iy, ix] = px, py
         slip[0, iy, ix], slip[1, iy, ix] = np.where(stick, 0.0, sx), np.where(stick, 0.0, sy)
         stick_grid[iy, ix] = stick
+        displacement = np.zeros((2,) + g.shape)
+        displacement[0, iy, ix], displacement[1, iy, ix] = sx - bx, sy - by
+        self._last = _LastStep(traction, displacement, contact)
         return TangentialSolution(traction, slip, stick_grid)
