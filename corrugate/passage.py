@@ -150,7 +150,18 @@ def passage_loads(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float
 
 def run_passage(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float,
                 on_step: Optional[Callable[[int, int], None]] = None) -> PassageResult:
-    """One passage over `surface` (ny, n_rail) [m]; returns its loads and wear (the surface is not changed)."""
+    """One passage over `surface` (ny, n_rail) [m]; returns its loads and wear (the surface is not changed).
+
+    The whole passage runs with one BLAS thread: its linear algebra is small, and two threads on a
+    shared 2-core machine slow it several-fold (see corrugate.contact.rolling.single_threaded_blas)."""
+    from .contact.rolling import single_threaded_blas
+
+    with single_threaded_blas():
+        return _run_passage(setup, surface, speed_m_per_s, on_step)
+
+
+def _run_passage(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float,
+                 on_step: Optional[Callable[[int, int], None]]) -> PassageResult:
     from .contact import ContactAreaAtGridEdge, Creepage, TransientRolling
 
     grid = setup.grid
