@@ -12,12 +12,11 @@ active set cycles, the solver falls back to Polonsky and Keer's bound-constraine
 
 from __future__ import annotations
 
-from collections import OrderedDict
-
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve
 from scipy.linalg.lapack import dpotrs
 
+from .cache import ContactSetCache
 from .grid import ContactGrid
 from .solution import NormalSolution
 
@@ -40,25 +39,13 @@ class _ContactSetFactor:
 class ActiveSetNormalSolver:
     """Solves the normal problem on a fixed grid; keeps the factors of the last contact sets."""
 
-    CACHED_CONTACT_SETS = 32
-
     def __init__(self, grid: ContactGrid, normal_matrix: np.ndarray, gap_tolerance: float = 1e-12):
         self.grid = grid
         self.A = normal_matrix
         self.area = grid.element_area
         self.gap_tolerance = gap_tolerance  # [m], far below the displacements of interest (1e-6 m)
         self._active: np.ndarray | None = None
-        self._factors: OrderedDict[bytes, _ContactSetFactor] = OrderedDict()
-
-    def _factor_for(self, active: np.ndarray) -> _ContactSetFactor:
-        key = active.tobytes()
-        if key in self._factors:
-            self._factors.move_to_end(key)
-        else:
-            if len(self._factors) >= self.CACHED_CONTACT_SETS:
-                self._factors.popitem(last=False)
-            self._factors[key] = _ContactSetFactor(self.A, active)
-        return self._factors[key]
+        self._factor_for = ContactSetCache(lambda active: _ContactSetFactor(self.A, active))
 
     def solve(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
         h = np.asarray(gap, dtype=float).reshape(-1)

@@ -20,12 +20,10 @@ by a factor of four here, measured).
 
 from __future__ import annotations
 
-from collections import OrderedDict
-
 import numpy as np
 from numba import njit
 
-from .grid import ContactGrid
+from .cache import ContactSetCache
 from .influence import InfluenceKernels
 from .solution import TangentialSolution
 
@@ -261,8 +259,6 @@ class GaussSeidelTangentialSolver:
     A p of the previous step on its contact elements, and u'(J) is that displacement at the element one
     ahead of J; only elements whose neighbour ahead was out of contact are summed from the kernels."""
 
-    CACHED_CONTACT_SETS = 32
-
     def __init__(self, kernels: InfluenceKernels, friction: float,
                  relative_tolerance: float = 1e-6, max_sweeps: int = 10000, anderson_memory: int = 4):
         self.kernels = kernels
@@ -273,22 +269,13 @@ class GaussSeidelTangentialSolver:
         self.anderson_memory = anderson_memory
         self.last_sweeps = 0
         self._kt = tuple(np.ascontiguousarray(k.T) for k in (kernels.xx, kernels.yy, kernels.xy))
-        self._blocks: OrderedDict[bytes, tuple[ContactElements, np.ndarray]] = OrderedDict()
+        self._contact_blocks = ContactSetCache(self._gather)
         self._last: _LastStep | None = None
 
-    def _contact_blocks(self, contact: np.ndarray) -> tuple[ContactElements, np.ndarray]:
-        """The ordered contact elements and their coefficient blocks, kept for the last contact sets
-        (a rolling contact under a fluctuating load cycles through a few sets)."""
-        key = contact.tobytes()
-        if key in self._blocks:
-            self._blocks.move_to_end(key)
-        else:
-            if len(self._blocks) >= self.CACHED_CONTACT_SETS:
-                self._blocks.popitem(last=False)
-            el = ContactElements(contact)
-            g = self.grid
-            self._blocks[key] = (el, gather_blocks(*self._kt, g.ny, g.nx, el.iy, el.ix))
-        return self._blocks[key]
+    def _gather(self, contact: np.ndarray) -> tuple[ContactElements, np.ndarray]:
+        """The ordered contact elements and their coefficient blocks."""
+        el = ContactElements(contact)
+        return el, gather_blocks(*self._kt, self.grid.ny, self.grid.nx, el.iy, el.ix)
 
     def previous_displacement(self, traction: np.ndarray, at: np.ndarray) -> np.ndarray:
         """u' (2, ny, nx) on the elements in `at`: the displacement that the previous step's traction
