@@ -54,6 +54,7 @@ class PassageSetup:
     lateral_oscillation: Optional[tuple[float, float]] = None   # (amplitude_ratio, frequency_Hz), Eq. (19)
     flexibility: Optional[Callable[[float], Optional[Callable]]] = None  # speed -> FL*(x_dyn) or None
     solve_contact: bool = True
+    ends_seen_by_dynamics: str = "smooth"   # "smooth" or "held", see dynamics_depth
 
     @property
     def step_m(self) -> float:
@@ -94,10 +95,25 @@ def contact_positions(n_rail: int, nx: int, dx: float) -> np.ndarray:
     return (np.arange(contact_steps(n_rail, nx)) + nx / 2.0) * dx
 
 
-def dynamics_depth(surface: np.ndarray, nx: int, run_in_steps: int) -> np.ndarray:
-    """The rail-surface depth under the wheel at every dynamics step (run-in then the contact steps)."""
+def dynamics_depth(surface: np.ndarray, nx: int, run_in_steps: int, ends: str = "smooth") -> np.ndarray:
+    """The rail-surface depth under the wheel at every dynamics step (run-in then the contact steps).
+
+    ends="smooth": zero off the analysed rail. ends="held": off the interior (the run-in, and the first
+    and last nx - 1 cells, which the contact grid's end effect wears less) the depth of the nearest
+    interior cell, so that the constant wear accumulated over the passages is no step for the wheel."""
     line = centre_line(surface)
     n_rail = line.size
+    if ends == "held":
+        sl = slice(nx - 1, n_rail - nx + 1)
+        if sl.stop - sl.start >= 1:
+            line = line.copy()
+            line[:sl.start] = line[sl.start]
+            line[sl.stop:] = line[sl.stop - 1]
+        k = np.arange(run_in_steps + contact_steps(n_rail, nx)) - run_in_steps
+        cell = np.clip(k + (nx - 1) // 2, 0, n_rail - 1)
+        if nx % 2:
+            return line[cell]
+        return 0.5 * (line[np.clip(k + nx // 2 - 1, 0, n_rail - 1)] + line[np.clip(k + nx // 2, 0, n_rail - 1)])
     n_steps = contact_steps(n_rail, nx)
     k = np.arange(run_in_steps + n_steps) - run_in_steps  # contact step index (negative in the run-in)
     depth = np.zeros(k.size)
@@ -132,7 +148,7 @@ def passage_loads(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float
         return time[setup.run_in_steps:], load[setup.run_in_steps:], setup.static_load_N
     from .dynamics import simulate_passage
 
-    depth = dynamics_depth(surface, nx, setup.run_in_steps)
+    depth = dynamics_depth(surface, nx, setup.run_in_steps, setup.ends_seen_by_dynamics)
     x_dyn = x_analysed + setup.dynamics_offset_m
     if setup.flexibility is not None:
         fl = setup.flexibility(speed_m_per_s)

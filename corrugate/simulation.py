@@ -150,6 +150,7 @@ def prepare(scenario, solver: Optional[str] = None, passages: Optional[int] = No
                              (d.lateral_creepage_oscillation.amplitude_ratio,
                               d.lateral_creepage_oscillation.frequency_Hz)),
         flexibility=flexibility, solve_contact=d.solve_contact,
+        ends_seen_by_dynamics=scenario.rail.ends_seen_by_dynamics,
     )
     n = surface.shape[1]
     return Prepared(scenario=scenario, setup=setup, initial_surface=surface, speeds=speeds,
