@@ -10,7 +10,9 @@ and p_J = -g_J S_J / |S_J| where the element slips. It is solved by block Gauss-
 elements (Kalker's ConvexGS): each 2 x 2 element problem is solved exactly, the slip field is updated
 after every change, and the sweep runs from the leading edge (+x) to the trailing edge, the direction
 in which the material flows through the contact (the reverse order converges several times slower),
-and the sweeps are accelerated by Anderson mixing.
+and the sweeps are accelerated by Anderson mixing. The warm start is the previous step's traction at
+the same place in the contact, which steady rolling repeats exactly (shifting it one element with the
+material was measured to converge no faster).
 
 The coefficients among the contact elements are gathered once per contact set into one dense array
 whose row c holds (A_xx, A_xy, A_yy) from element c to all others, so the slip update after one
@@ -181,7 +183,7 @@ def _gauss_seidel(B, bound, bx, by, px, py, relative_tolerance, max_sweeps, memo
     Converged when no traction changes in a sweep by more than relative_tolerance times the largest
     traction; changes below a tenth of that are not applied, so converged regions cost nothing. The
     mixing history restarts whenever a sweep changes more than the one before it.
-    Returns (slip x, slip y, stick, sweeps)."""
+    Returns (slip x, slip y, stick, sweeps, converged)."""
     n = bound.size
     ux, uy = _apply(B, px, py)
     sx = bx + ux
@@ -198,12 +200,14 @@ def _gauss_seidel(B, bound, bx, by, px, py, relative_tolerance, max_sweeps, memo
     count = 0
     previous_change = np.inf
     sweeps = 0
+    converged = False
     for sweep in range(max_sweeps):
         sweeps = sweep + 1
         old_x[:] = px
         old_y[:] = py
         largest, scale = _sweep(B, bound, sx, sy, px, py, stick, 0.1 * relative_tolerance * scale)
         if largest <= relative_tolerance * scale:
+            converged = True
             break
         if memory == 0:
             continue
@@ -226,7 +230,7 @@ def _gauss_seidel(B, bound, bx, by, px, py, relative_tolerance, max_sweeps, memo
         count += 1
         if count >= 2:
             _anderson_mix(G, S, F, count, px, py, sx, sy)
-    return sx, sy, stick, sweeps
+    return sx, sy, stick, sweeps, converged
 
 
 class ContactElements:
@@ -323,8 +327,10 @@ class GaussSeidelTangentialSolver:
             px, py = np.zeros(iy.size), np.zeros(iy.size)
         else:
             px, py = initial_traction[0, iy, ix].copy(), initial_traction[1, iy, ix].copy()
-        sx, sy, stick, sweeps = _gauss_seidel(B, bound, bx, by, px, py, self.relative_tolerance, self.max_sweeps,
-                                              self.anderson_memory)
+        sx, sy, stick, sweeps, converged = _gauss_seidel(B, bound, bx, by, px, py, self.relative_tolerance,
+                                                         self.max_sweeps, self.anderson_memory)
+        if not converged:
+            raise RuntimeError(f"tangential Gauss-Seidel did not converge in {sweeps} sweeps")
         self.last_sweeps = sweeps
         traction[0, iy, ix], traction[1, iy, ix] = px, py
         slip[0, iy, ix], slip[1, iy, ix] = np.where(stick, 0.0, sx), np.where(stick, 0.0, sy)
