@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv demo test bench clean
+.PHONY: venv demo test bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -19,7 +19,7 @@ demo: $(STAMP)
 	mkdir -p runs
 	$(BIN)/corrugate run configs/smoke.yaml -o runs/smoke.h5 --overwrite
 	$(BIN)/corrugate info runs/smoke.h5
-	$(BIN)/python -m corrugate.plotting runs/smoke.h5 depth runs/smoke_depth.png
+	$(BIN)/corrugate plot runs/smoke.h5 depth -o runs/smoke_depth.png
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
@@ -29,4 +29,107 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/dynamics.py
 
 clean:
-	rm -rf $(VENV) runs/*.h5
+	rm -rf $(VENV) runs/*.h5 runs/paper
+
+# --- the paper (issue 5, REPRODUCTION.md): data targets (runs/paper/*.h5) are real files, so that a
+# figure target never recomputes a run; `make -j2 paper` runs two scenarios at a time.
+PAPER := runs/paper
+FIG := $(PAPER)/figures
+PLOT := $(BIN)/corrugate plot
+SCENARIOS := $(basename $(notdir $(wildcard configs/paper/*.yaml)))
+
+$(PAPER) $(FIG):
+	mkdir -p $@
+
+# the venv only if there is none (an existing install is not redone because pyproject.toml changed)
+$(BIN)/corrugate:
+	$(MAKE) $(STAMP)
+
+$(PAPER)/%.h5: configs/paper/%.yaml | $(BIN)/corrugate $(PAPER)
+	$(BIN)/corrugate run $< -o $@ --overwrite --no-progress
+
+paper-data: $(addprefix $(PAPER)/,$(addsuffix .h5,$(SCENARIOS)))
+
+P41 := 40mm 81_92mm 120mm 186_96mm
+SEC33 := $(FIG)/fig05_impulse_spectrum.png
+SEC34 := $(FIG)/fig07a_08a_rig_pattern.png $(FIG)/fig07b_08b_rig_pattern.png
+SEC41 := $(FIG)/fig09a_depth_40mm.png $(FIG)/fig09b_depth_81_92mm.png $(FIG)/fig09c_depth_120mm.png \
+	$(FIG)/fig09d_depth_186_96mm.png $(FIG)/fig10_load_81_92mm.png $(FIG)/fig11_spectrum_81_92mm.png \
+	$(FIG)/fig12_pattern_81_92mm.png $(FIG)/sec4_1_evolution.png $(FIG)/sec4_1_evolution_jin2005.png \
+	$(FIG)/fig11_spectrum_81_92mm_jin2005.png
+SEC42 := $(FIG)/fig13_roughness.png $(FIG)/fig14_pattern_roughness.png $(FIG)/fig15_spectrum_roughness.png \
+	$(FIG)/fig16_depth_roughness.png $(FIG)/fig17_speeds.png $(FIG)/fig18_pattern_traffic.png \
+	$(FIG)/fig15_spectrum_roughness_jin2005.png $(FIG)/sec4_2_evolution.png
+SEC43 := $(FIG)/fig19_flexibility.png $(FIG)/fig20_load_sleeper_pitch.png $(FIG)/fig21_depth_sleeper_pitch.png \
+	$(FIG)/fig22_pattern_sleeper_pitch.png $(FIG)/fig23_load_pinned_pinned.png \
+	$(FIG)/fig24_spectrum_pinned_pinned.png $(FIG)/fig25_pattern_pinned_pinned.png \
+	$(FIG)/fig26_depth_pinned_pinned.png
+
+sec3.3: $(SEC33)
+sec3.4: $(SEC34)
+sec4.1: $(SEC41)
+sec4.2: $(SEC42)
+sec4.3: $(SEC43)
+paper: sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 $(PAPER)/numbers.json
+
+$(PAPER)/numbers.json: paper-data
+	$(BIN)/python -m corrugate.reproduction $(PAPER) -o $@
+
+$(FIG)/fig05_impulse_spectrum.png: $(PAPER)/sec3_3_impulse.h5 $(PAPER)/sec3_3_impulse_jin2005.h5 | $(FIG)
+	$(PLOT) $< spectrum -o $@ --with $(word 2,$^) --max-frequency 600
+$(FIG)/fig07a_08a_rig_pattern.png: $(PAPER)/sec3_4_rig_a.h5 | $(FIG)
+	$(PLOT) $< pattern -o $@ --passages 20 --undulation
+$(FIG)/fig07b_08b_rig_pattern.png: $(PAPER)/sec3_4_rig_b.h5 | $(FIG)
+	$(PLOT) $< pattern -o $@ --passages 20 --undulation
+$(FIG)/fig09a_depth_40mm.png: $(PAPER)/sec4_1_periodic_40mm.h5 | $(FIG)
+	$(PLOT) $< depth -o $@ --passages 1,10,50,100
+$(FIG)/fig09b_depth_81_92mm.png: $(PAPER)/sec4_1_periodic_81_92mm.h5 | $(FIG)
+	$(PLOT) $< depth -o $@ --passages 1,10,50,100
+$(FIG)/fig09c_depth_120mm.png: $(PAPER)/sec4_1_periodic_120mm.h5 | $(FIG)
+	$(PLOT) $< depth -o $@ --passages 1,10,50,100
+$(FIG)/fig09d_depth_186_96mm.png: $(PAPER)/sec4_1_periodic_186_96mm.h5 | $(FIG)
+	$(PLOT) $< depth -o $@ --passages 1,10,50,100
+$(FIG)/fig10_load_81_92mm.png: $(PAPER)/sec4_1_periodic_81_92mm.h5 | $(FIG)
+	$(PLOT) $< load -o $@ --passages 1 --surface
+$(FIG)/fig11_spectrum_81_92mm.png: $(PAPER)/sec4_1_periodic_81_92mm.h5 | $(FIG)
+	$(PLOT) $< spectrum -o $@ --passages 1,10,50,100 --max-frequency 1000
+$(FIG)/fig11_spectrum_81_92mm_jin2005.png: $(PAPER)/sec4_1_periodic_81_92mm_jin2005.h5 | $(FIG)
+	$(PLOT) $< spectrum -o $@ --passages 1,10,50,100 --max-frequency 1000
+$(FIG)/fig12_pattern_81_92mm.png: $(PAPER)/sec4_1_periodic_81_92mm.h5 | $(FIG)
+	$(PLOT) $< pattern -o $@ --passages 1,10,100
+$(FIG)/sec4_1_evolution.png: $(foreach w,$(P41),$(PAPER)/sec4_1_periodic_$(w).h5) | $(FIG)
+	$(PLOT) $< evolution -o $@ $(foreach f,$(wordlist 2,4,$^),--with $(f))
+$(FIG)/sec4_1_evolution_jin2005.png: $(PAPER)/sec4_1_periodic_81_92mm_jin2005.h5 $(PAPER)/sec4_1_periodic_186_96mm_jin2005.h5 | $(FIG)
+	$(PLOT) $< evolution -o $@ --with $(word 2,$^)
+$(FIG)/fig13_roughness.png: $(PAPER)/sec4_2_roughness.h5 | $(FIG)
+	$(PLOT) $< pattern -o $@ --passages 0 --length 0.2
+$(FIG)/fig14_pattern_roughness.png: $(PAPER)/sec4_2_roughness.h5 | $(FIG)
+	$(PLOT) $< pattern -o $@ --passages 0,10,50
+$(FIG)/fig15_spectrum_roughness.png: $(PAPER)/sec4_2_roughness.h5 | $(FIG)
+	$(PLOT) $< spectrum -o $@ --passages 1,10,30,50 --max-frequency 1000
+$(FIG)/fig15_spectrum_roughness_jin2005.png: $(PAPER)/sec4_2_roughness_jin2005.h5 | $(FIG)
+	$(PLOT) $< spectrum -o $@ --passages 1,10,30,50 --max-frequency 1000
+$(FIG)/fig16_depth_roughness.png: $(PAPER)/sec4_2_roughness.h5 | $(FIG)
+	$(PLOT) $< depth -o $@ --passages 1,10,30,50
+$(FIG)/sec4_2_evolution.png: $(PAPER)/sec4_2_roughness.h5 $(PAPER)/sec4_2_roughness_jin2005.h5 $(PAPER)/sec4_2_traffic_fig17.h5 | $(FIG)
+	$(PLOT) $< evolution -o $@ --with $(word 2,$^) --with $(word 3,$^)
+$(FIG)/fig17_speeds.png: $(PAPER)/sec4_2_traffic_fig17.h5 | $(FIG)
+	$(PLOT) $< speeds -o $@
+$(FIG)/fig18_pattern_traffic.png: $(PAPER)/sec4_2_traffic_fig17.h5 | $(FIG)
+	$(PLOT) $< pattern -o $@ --passages 50
+$(FIG)/fig19_flexibility.png: $(PAPER)/sec4_3_sleeper_pitch_22_22.h5 | $(FIG)
+	$(PLOT) $< flexibility -o $@
+$(FIG)/fig20_load_sleeper_pitch.png: $(PAPER)/sec4_3_sleeper_pitch_22_22.h5 $(PAPER)/sec4_3_sleeper_pitch_33_33.h5 | $(FIG)
+	$(PLOT) $< load -o $@ --passages 10 --with $(word 2,$^)
+$(FIG)/fig21_depth_sleeper_pitch.png: $(PAPER)/sec4_3_sleeper_pitch_22_22.h5 $(PAPER)/sec4_3_sleeper_pitch_33_33.h5 | $(FIG)
+	$(PLOT) $< depth -o $@ --passages 10 --with $(word 2,$^)
+$(FIG)/fig22_pattern_sleeper_pitch.png: $(PAPER)/sec4_3_sleeper_pitch_33_33.h5 | $(FIG)
+	$(PLOT) $< pattern -o $@ --passages 10 --undulation
+$(FIG)/fig23_load_pinned_pinned.png: $(PAPER)/sec4_3_pinned_pinned.h5 | $(FIG)
+	$(PLOT) $< load -o $@ --passages 10
+$(FIG)/fig24_spectrum_pinned_pinned.png: $(PAPER)/sec4_3_pinned_pinned.h5 | $(FIG)
+	$(PLOT) $< spectrum -o $@ --passages 10 --max-frequency 600
+$(FIG)/fig25_pattern_pinned_pinned.png: $(PAPER)/sec4_3_pinned_pinned.h5 | $(FIG)
+	$(PLOT) $< pattern -o $@ --passages 20 --undulation
+$(FIG)/fig26_depth_pinned_pinned.png: $(PAPER)/sec4_3_pinned_pinned.h5 | $(FIG)
+	$(PLOT) $< depth -o $@ --passages 1,5,20

@@ -116,3 +116,88 @@ def dominant_wavelength_m(surface: np.ndarray, nx: int, dx: float) -> float | No
     amplitude[0] = 0.0
     k = int(np.argmax(amplitude))
     return None if k == 0 else float(line.size * dx / k)
+
+
+def maximum_depth_line(surface: np.ndarray) -> np.ndarray:
+    """The maximum depth across the width at each x (Figs. 9, 16, 21, 26: "maximum depth")."""
+    return np.asarray(surface).max(axis=0)
+
+
+def file_dynamics_parameters(results):
+    """The track model's parameters recorded in a results file, or None (rig mode, prescribed load)."""
+    import json
+
+    data = json.loads(results.attrs.get("dynamics_parameters", "{}") or "{}")
+    if not data or results.attrs.get("dynamics_model") != "track":
+        return None
+    from .dynamics import VehicleTrackParameters
+
+    return VehicleTrackParameters(**data)
+
+
+def sleeper_positions_m(results) -> np.ndarray:
+    """Sleeper positions in the analysed rail's coordinate x (x_dyn - dynamics_offset_m), or none."""
+    params = file_dynamics_parameters(results)
+    if params is None:
+        return np.array([])
+    return np.asarray(params.sleeper_positions_m) - float(results.attrs.get("dynamics_offset_m", 0.0))
+
+
+def drift_series_m(results) -> np.ndarray | None:
+    """Drift of the surface after each passage from the initial surface [m] (max lag: half the initial
+    dominant wavelength), or None for an initial surface without undulation."""
+    nx = int(results.attrs.get("elements_x", 21))
+    dx = float(results.x_m[1] - results.x_m[0])
+    wavelength = dominant_wavelength_m(results.initial_surface_depth_m, nx, dx)
+    if wavelength is None:
+        return None
+    return np.array([surface_drift_m(results.initial_surface_depth_m, s, nx, dx, 0.5 * wavelength)
+                     for s in results["surface_depth_m"]])
+
+
+def band_amplitude(frequency_Hz: np.ndarray, amplitude: np.ndarray, low_Hz: float, high_Hz: float) -> float:
+    """Root-sum-square of the spectrum amplitudes in [low, high) Hz (the size of that band of Delta P)."""
+    f = np.asarray(frequency_Hz)
+    sel = (f >= low_Hz) & (f < high_Hz)
+    return float(np.sqrt(np.sum(np.asarray(amplitude)[sel] ** 2)))
+
+
+def amplitude_near(frequency_Hz: np.ndarray, amplitude: np.ndarray, target_Hz: float, half_width_Hz: float) -> float:
+    """The largest spectrum amplitude within target +- half_width [Hz]."""
+    f = np.asarray(frequency_Hz)
+    sel = np.abs(f - target_Hz) <= half_width_Hz
+    return float(np.max(np.asarray(amplitude)[sel])) if np.any(sel) else 0.0
+
+
+def profile_wavelength_band_m(line: np.ndarray, dx: float, share: float = 0.5) -> tuple[float, float]:
+    """The shortest and longest wavelength [m] among the strongest Fourier components of an undulation
+    that together hold `share` of its variance (the wavelengths a wear pattern "presents")."""
+    u = undulation(line)
+    power = np.abs(np.fft.rfft(u)) ** 2
+    power[0] = 0.0
+    if not np.any(power):
+        return (float("nan"), float("nan"))
+    order = np.argsort(-power)
+    cumulative = np.cumsum(power[order]) / power.sum()
+    keep = order[: int(np.searchsorted(cumulative, share)) + 1]
+    wavelengths = u.size * dx / keep
+    return float(wavelengths.min()), float(wavelengths.max())
+
+
+def sleeper_span_profile(results, x_m: np.ndarray, values: np.ndarray, bins: int = 24
+                         ) -> tuple[np.ndarray, np.ndarray]:
+    """`values` at positions `x_m` on the analysed rail averaged by position within the sleeper span
+    (cells of the end effect excluded: x within nx elements of either end): returns the bin centres as
+    fractions of the span (0 = above a sleeper, rolling direction +x) and the mean in each bin."""
+    params = file_dynamics_parameters(results)
+    if params is None:
+        raise ValueError("the file has no track model")
+    nx = int(results.attrs.get("elements_x", 21))
+    dx = float(results.x_m[1] - results.x_m[0])
+    x = np.asarray(x_m, dtype=float)
+    v = np.asarray(values, dtype=float)
+    keep = (x >= nx * dx) & (x <= results.x_m[-1] - nx * dx)
+    frac = ((x[keep] - sleeper_positions_m(results)[0]) / params.sleeper_pitch_m) % 1.0
+    which = np.minimum((frac * bins).astype(int), bins - 1)
+    mean = np.array([v[keep][which == b].mean() if np.any(which == b) else np.nan for b in range(bins)])
+    return (np.arange(bins) + 0.5) / bins, mean

@@ -118,6 +118,45 @@ def validate(scenario: Path = typer.Argument(..., help="Scenario YAML to check."
     typer.echo(f"ok: {scenario} ({model.passages} passages, hash {model.sha256()[:12]})")
 
 
+def _passage_list(text: Optional[str]) -> Optional[list[int]]:
+    from .errors import InputError
+
+    if text is None:
+        return None
+    try:
+        values = [int(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise InputError("--passages", f"expected comma-separated passage numbers, e.g. 1,10,50 (got {text!r})")
+    if not values:
+        raise InputError("--passages", "no passage given")
+    return values
+
+
+@app.command()
+@reports_input_errors
+def plot(
+    results: Path = typer.Argument(..., help="Results file written by `corrugate run`."),
+    kind: str = typer.Argument(..., help="spectrum, load, depth, pattern, evolution, speeds or flexibility."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", help="Figure file: .png, .pdf or .svg "
+                                          "(default FILE_KIND.png beside the results file)."),
+    passages: Optional[str] = typer.Option(None, "--passages", help="Comma-separated passages, e.g. 1,10,50,100 "
+                                           "(0 = the initial surface, for pattern and depth)."),
+    with_files: list[Path] = typer.Option([], "--with", help="Another results file overlaid (spectrum, load, "
+                                          "depth, evolution); repeatable."),
+    max_frequency: Optional[float] = typer.Option(None, "--max-frequency", help="Spectrum: upper limit [Hz]."),
+    surface: bool = typer.Option(False, "--surface", help="Load: the initial surface on a second axis."),
+    undulation: bool = typer.Option(False, "--undulation", help="Pattern: each row's mean depth removed."),
+    length: Optional[float] = typer.Option(None, "--length", help="Pattern: show only the first LENGTH m."),
+):
+    """Draw one figure of a results file (the figure types of the paper, see corrugate.plotting)."""
+    from .plotting import save_figure
+
+    out = output if output is not None else results.with_name(f"{results.stem}_{kind}.png")
+    path = save_figure([results, *with_files], kind, out, passages=_passage_list(passages),
+                       max_frequency_Hz=max_frequency, surface=surface, undulation=undulation, length_m=length)
+    typer.echo(f"wrote {path}", err=True)
+
+
 @app.command()
 def schema():
     """Print the JSON Schema of scenario files (for editor completion)."""

@@ -1,7 +1,16 @@
-# Sec. 4.1, Fig. 9(b), Figs. 10-12: an initial corrugation of 81.92 mm (passing frequency 271 Hz at
-# 22.222 m/s), b0 = 0.0005 mm, l2 = 28 mm, 100 passages of wheel 1 over 2 m. Other wavelengths of the
-# paper: 0.040, 0.120 and 0.18696 m.
+# Sec. 4.1, Fig. 9(b), Figs. 10-12: initial periodic corrugation of Eq. (20), l1 = 0.08192 m, l2 = 28 mm, b0 = 0.0005 mm,
+# 100 passages of wheel 1 at 22.222 m/s (passing frequency 271.3 Hz); results at 1, 10, 50, 100.
+# Parameter set jin2005_fig5 (whole-sleeper mass: impulse peaks 119.0 and 282.9 Hz, the reading that reproduces Fig. 5).
+# Wear scale 100: one simulated passage stands for 100 real ones (~1.3 um of constant wear each, ~13 um
+# in 100 passages; the paper's ~1.3 nm per real passage would change the 2 um corrugation by ~0.06 %
+# in 100 passages; larger scales widen the worn groove until the contact leaves the 21 x 21 grid,
+# see REPRODUCTION.md). Ends held for the dynamics (rail.ends_seen_by_dynamics) so the constant wear is
+# no step at the start of the analysed rail.
+# Analysed length 0.8 m (4 to 20 wavelengths; 27.8 Hz spectral bins), run-in 1 m, the fast solver.
 name: sec4_1_periodic_81_92mm
 passages: 100
+rail: {analysed_length_m: 0.8, ends_seen_by_dynamics: held}
+wear: {scale: 100}
+dynamics: {parameter_set: jin2005_fig5}
 irregularities:
   - {kind: periodic, wavelength_m: 0.08192, width_m: 0.028, amplitude_m: 0.0005e-3}

@@ -1,0 +1,211 @@
+"""The measured numbers of the paper reproduction (REPRODUCTION.md), computed from the results files.
+
+    python -m corrugate.reproduction runs/paper -o runs/paper/numbers.json
+
+Each case of Jin, Wen, Wang et al. (2005) gets the quantities the paper states for it: spectral peaks
+(Fig. 5), the dominant wear wavelength (Sec. 3.4, Eqs. 18-19), the peak-to-trough depth and its rate
+and the drift per passage (Sec. 4.1, Fig. 9), the spectrum of Delta P by band and at the track
+frequencies (Figs. 11, 15, 24), the wavelengths of the wear pattern (Figs. 14, 18), and where the wear
+and Delta P peak within a sleeper span (Figs. 20-21, 25-26). Files that are missing are skipped.
+Nothing here is a stored result: every number is computed from the files given.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_m, drift_series_m,
+                       interior_slice, maximum_depth_line, peak_to_trough_m, profile_wavelength_band_m,
+                       sleeper_span_profile, spectrum_peaks, undulation)
+from .passage import centre_line
+from .store import open_results
+
+
+def _nx_dx(r):
+    return int(r.attrs.get("elements_x", 21)), float(r.x_m[1] - r.x_m[0])
+
+
+def _pick(r, passages):
+    return [k for k in passages if 1 <= k <= r.complete_passages]
+
+
+def _spectrum(r, k):
+    return r["spectrum_frequency_Hz"][k - 1], r["delta_load_spectrum_N"][k - 1]
+
+
+def impulse(r) -> dict:
+    """Fig. 5: the strongest spectral peaks of Delta P (above 10 Hz, strongest first)."""
+    f, a = _spectrum(r, 1)
+    sel = f >= 10.0
+    peaks = spectrum_peaks(f[sel], a[sel], n=4)
+    return {"peaks_Hz": peaks, "bin_Hz": float(f[1] - f[0])}
+
+
+def rig(r, expected_frequency_Hz: float) -> dict:
+    """Sec. 3.4: the dominant wavelength of the wear (the roller surface after the last passage)."""
+    nx, dx = _nx_dx(r)
+    k = r.complete_passages
+    speed = float(r["speed_m_per_s"][k - 1])
+    wear = r["surface_depth_m"][k - 1] - r.initial_surface_depth_m
+    return {
+        "passages": k, "speed_m_per_s": speed,
+        "expected_wavelength_mm": 1e3 * speed / expected_frequency_Hz,
+        "dominant_wavelength_mm": 1e3 * dominant_wavelength_m(wear, nx, dx),
+        "peak_to_trough_um": 1e6 * float(r["peak_to_trough_m"][k - 1]),
+        "mean_wear_per_passage_nm": 1e9 * float(np.mean(r["mean_wear_m"])),
+    }
+
+
+def periodic(r) -> dict:
+    """Sec. 4.1: depth (centre line, constant wear removed) and drift after passages 1, 10, 50, 100; the
+    mean relative fall of the depth per passage; Delta P at the passing frequency and below it."""
+    nx, dx = _nx_dx(r)
+    picks = _pick(r, [1, 10, 50, 100])
+    depth0 = peak_to_trough_m(r.initial_surface_depth_m, nx)
+    depth = np.asarray(r["peak_to_trough_m"])
+    drift = drift_series_m(r)
+    wavelength = dominant_wavelength_m(r.initial_surface_depth_m, nx, dx)
+    speed = float(r["speed_m_per_s"][0])
+    passing = speed / wavelength
+    k_all = np.arange(1, depth.size + 1)
+    slope = np.polyfit(k_all, np.log(depth / depth0), 1)[0]
+    out = {
+        "wavelength_mm": 1e3 * wavelength, "passing_frequency_Hz": passing,
+        "depth0_um": 1e6 * depth0,
+        "depth_um": {k: 1e6 * float(depth[k - 1]) for k in picks},
+        "relative_fall_per_passage": float(-slope),
+        "drift_mm": {k: 1e3 * float(drift[k - 1]) for k in picks},
+        "drift_per_passage_um": 1e6 * float(np.polyfit(k_all, drift, 1)[0]),
+        "delta_P_at_passing_frequency_N": {},
+        "delta_P_rss_below_passing_N": {},
+    }
+    for k in picks:
+        f, a = _spectrum(r, k)
+        half = 0.6 * (f[1] - f[0])
+        out["delta_P_at_passing_frequency_N"][k] = amplitude_near(f, a, passing, half)
+        out["delta_P_rss_below_passing_N"][k] = band_amplitude(f, a, 10.0, passing - 2 * half)
+    return out
+
+
+def roughness(r, track_frequencies_Hz) -> dict:
+    """Sec. 4.2: the levelling (peak to trough and RMS of the centre-line undulation), the spectrum of
+    Delta P by band and at the track frequencies, and the wavelengths of the wear pattern."""
+    nx, dx = _nx_dx(r)
+    sl = interior_slice(r.x_m.size, nx)
+    picks = _pick(r, [1, 10, 30, 50])
+
+    def rms(surface):
+        return float(np.sqrt(np.mean(undulation(centre_line(surface)[sl]) ** 2)))
+
+    out = {
+        "mean_speed_km_per_h": 3.6 * float(np.mean(r["speed_m_per_s"])),
+        "peak_to_trough_um": {0: 1e6 * peak_to_trough_m(r.initial_surface_depth_m, nx)},
+        "rms_um": {0: 1e6 * rms(r.initial_surface_depth_m)},
+        "band_rss_N": {}, "at_track_frequency_N": {}, "peaks_Hz": {},
+        "mean_wear_per_passage_nm": 1e9 * float(np.mean(r["mean_wear_m"])),
+    }
+    for k in picks:
+        s = r["surface_depth_m"][k - 1]
+        out["peak_to_trough_um"][k] = 1e6 * float(r["peak_to_trough_m"][k - 1])
+        out["rms_um"][k] = 1e6 * rms(s)
+        f, a = _spectrum(r, k)
+        out["band_rss_N"][k] = {"70-300 Hz": band_amplitude(f, a, 70, 300), "above 400 Hz": band_amplitude(f, a, 400, 1e9)}
+        out["at_track_frequency_N"][k] = {f"{t:g} Hz": amplitude_near(f, a, t, 1.5 * (f[1] - f[0]))
+                                          for t in track_frequencies_Hz}
+        sel = f >= 30.0
+        out["peaks_Hz"][k] = spectrum_peaks(f[sel], a[sel], n=4)
+    k = r.complete_passages
+    wear = centre_line(r["surface_depth_m"][k - 1] - r.initial_surface_depth_m)[sl]
+    low, high = profile_wavelength_band_m(wear, dx, share=0.5)
+    out["wear_wavelengths_mm_half_variance"] = [1e3 * low, 1e3 * high]
+    out["wear_dominant_wavelength_mm"] = 1e3 * dominant_wavelength_m(
+        (r["surface_depth_m"][k - 1] - r.initial_surface_depth_m), nx, dx)
+    return out
+
+
+def sleeper(r) -> dict:
+    """Sec. 4.3: the wear (maximum depth across the width) and Delta P by position in the sleeper span
+    after the last passage: where they peak, second half against first half, their range; and for the
+    Eq. (24) case, Delta P at the sleeper-passing frequency and at v / lambda0."""
+    k = r.complete_passages
+    speed = float(r["speed_m_per_s"][k - 1])
+    wear = maximum_depth_line(r["surface_depth_m"][k - 1] - r.initial_surface_depth_m)
+    frac, w = sleeper_span_profile(r, r.x_m, wear)
+    _, p = sleeper_span_profile(r, r["contact_position_m"][k - 1], r["load_N"][k - 1] - r["static_load_N"][k - 1])
+    half = frac.size // 2
+    f, a = _spectrum(r, k)
+    pitch = json.loads(r.attrs["dynamics_parameters"])["sleeper_pitch_m"]
+    out = {
+        "passages": k, "speed_m_per_s": speed,
+        "wear_peak_at_span_fraction": float(frac[int(np.nanargmax(w))]),
+        "wear_second_over_first_half": float(np.nanmean(w[half:]) / np.nanmean(w[:half])),
+        "wear_range_in_span_nm": 1e9 * float(np.nanmax(w) - np.nanmin(w)),
+        "wear_mean_um": 1e6 * float(np.nanmean(w)),
+        "delta_P_peak_at_span_fraction": float(frac[int(np.nanargmax(p))]),
+        "delta_P_second_minus_first_half_N": float(np.nanmean(p[half:]) - np.nanmean(p[:half])),
+        "delta_P_range_in_span_N": float(np.nanmax(p) - np.nanmin(p)),
+        "wear_span_profile_nm": [1e9 * float(v - np.nanmin(w)) for v in w],
+        "delta_P_at_sleeper_passing_N": amplitude_near(f, a, speed / pitch, 0.6 * (f[1] - f[0])),
+    }
+    yaml_text = str(r.attrs.get("scenario_yaml", ""))
+    if "pinned_pinned_wavelength_m: 0" in yaml_text or "pinned_pinned_frequency_Hz: 2" in yaml_text:
+        sel = f >= 150.0
+        peak = float(f[sel][int(np.argmax(a[sel]))])
+        out["delta_P_strongest_above_150_Hz"] = {"frequency_Hz": peak, "amplitude_N": float(np.max(a[sel]))}
+        nx, dx = _nx_dx(r)
+        out["wear_dominant_wavelength_mm"] = 1e3 * dominant_wavelength_m(
+            r["surface_depth_m"][k - 1] - r.initial_surface_depth_m, nx, dx)
+        out["wear_mean_over_passages_nm"] = {j: 1e9 * float(r["mean_wear_m"][j - 1]) for j in _pick(r, [1, 5, 20])}
+    return out
+
+
+def collect(folder) -> dict:
+    """Every number, by scenario name, for the files of `folder` that exist."""
+    folder = Path(folder)
+    out: dict = {}
+
+    def have(name):
+        path = folder / f"{name}.h5"
+        return open_results(path) if path.is_file() else None
+
+    for name in ("sec3_3_impulse", "sec3_3_impulse_jin2005"):
+        if (r := have(name)) is not None:
+            out[name] = impulse(r)
+    for name, freq in (("sec3_4_rig_a", 550.0), ("sec3_4_rig_b", 1740.0)):
+        if (r := have(name)) is not None:
+            out[name] = rig(r, freq)
+    for w in ("40mm", "81_92mm", "120mm", "186_96mm", "81_92mm_jin2005", "186_96mm_jin2005"):
+        if (r := have(f"sec4_1_periodic_{w}")) is not None:
+            out[f"sec4_1_periodic_{w}"] = periodic(r)
+    track = {"sec4_2_roughness": (118.0, 271.0, 119.0, 283.0), "sec4_2_traffic_fig17": (118.0, 271.0, 119.0, 283.0),
+             "sec4_2_roughness_jin2005": (118.0, 271.0, 122.0, 379.0)}
+    for name, freqs in track.items():
+        if (r := have(name)) is not None:
+            out[name] = roughness(r, freqs)
+    for name in ("sec4_3_sleeper_pitch_22_22", "sec4_3_sleeper_pitch_33_33", "sec4_3_pinned_pinned"):
+        if (r := have(name)) is not None:
+            out[name] = sleeper(r)
+    return out
+
+
+def main(argv=None) -> int:
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folder", help="folder with the paper's results files (runs/paper)")
+    parser.add_argument("-o", "--output", help="JSON file (default: stdout)")
+    args = parser.parse_args(argv)
+    text = json.dumps(collect(args.folder), indent=1)
+    if args.output:
+        Path(args.output).write_text(text + "\n")
+    else:
+        print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,104 @@
+"""`corrugate plot`: every figure kind writes a file with labelled axes (units); bad input exits 2 with one line.
+
+One small run (a periodic corrugation over 0.12 m with the track model, sleeper flexibility on, two
+passages) serves every kind, so the physics here is not the point: the paper tests are.
+"""
+
+from __future__ import annotations
+
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import pytest
+from typer.testing import CliRunner
+
+from corrugate import load_scenario, open_results
+from corrugate.cli import app
+from corrugate.plotting import KINDS, plot_depth, plot_evolution, plot_flexibility, plot_load, plot_pattern, \
+    plot_spectrum, plot_speeds
+from corrugate.simulation import run
+
+runner = CliRunner()
+UNIT = re.compile(r"\[[^\]]+\]")  # "[mm]", "[kN]", "[-]" for a count, ...
+
+SCENARIO = """\
+name: plot_tiny
+passages: 2
+rail: {analysed_length_m: 0.12, run_in_length_m: 0.1}
+wear: {scale: 1000}
+dynamics: {overrides: {rail_mode_count: 40}}
+irregularities:
+  - {kind: periodic, wavelength_m: 0.04}
+  - {kind: sleeper_flexibility}
+"""
+
+
+@pytest.fixture(scope="module")
+def results_file(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("plot")
+    path = folder / "plot_tiny.yaml"
+    path.write_text(SCENARIO)
+    return run(load_scenario(path), folder / "plot_tiny.h5")
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_every_kind_writes_a_png(results_file, tmp_path, kind):
+    out = tmp_path / f"{kind}.png"
+    result = runner.invoke(app, ["plot", str(results_file), kind, "-o", str(out)])
+    assert result.exit_code == 0, result.stderr
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", "a PNG file is written"
+
+
+def test_pdf_and_svg_and_overlay(results_file, tmp_path):
+    for suffix in (".pdf", ".svg"):
+        out = tmp_path / f"depth{suffix}"
+        result = runner.invoke(app, ["plot", str(results_file), "depth", "-o", str(out), "--passages", "0,2",
+                                     "--with", str(results_file)])
+        assert result.exit_code == 0, result.stderr
+        assert out.stat().st_size > 1000
+
+
+def test_axes_are_labelled_with_units(results_file):
+    r = open_results(results_file)
+    draws = [lambda ax: plot_spectrum(ax, r, [1, 2]), lambda ax: plot_load(ax, r, [2], surface=True),
+             lambda ax: plot_depth(ax, r, [0, 2]), lambda ax: plot_pattern(ax, r, 2),
+             lambda ax: plot_evolution(ax, r), lambda ax: plot_flexibility(ax, r), lambda ax: plot_speeds(ax, r)]
+    for draw in draws:
+        fig, ax = plt.subplots()
+        returned = draw(ax)
+        assert returned is fig, "each plot function returns the figure of its ax"
+        assert UNIT.search(ax.get_xlabel()) and UNIT.search(ax.get_ylabel()), (ax.get_xlabel(), ax.get_ylabel())
+        plt.close(fig)
+
+
+def test_plotting_changes_no_global_style(results_file):
+    before = dict(matplotlib.rcParams)
+    fig, ax = plt.subplots()
+    plot_depth(ax, open_results(results_file))
+    plt.close(fig)
+    assert dict(matplotlib.rcParams) == before
+
+
+@pytest.mark.parametrize("args, field", [
+    (["nonsense"], "kind"),
+    (["depth", "--passages", "3"], "--passages"),
+    (["depth", "--passages", "1,x"], "--passages"),
+    (["load", "--passages", "0"], "--passages"),        # passage 0 (the initial surface) has no load
+    (["depth", "-o", "out.gif"], "--output"),
+    (["pattern", "--with", "{file}"], "--with"),
+])
+def test_bad_input_exits_2_with_one_line(results_file, tmp_path, args, field):
+    args = [a.replace("{file}", str(results_file)) for a in args]
+    args = [str(tmp_path / a) if a.endswith(".gif") else a for a in args]
+    result = runner.invoke(app, ["plot", str(results_file), *args])
+    assert result.exit_code == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and field in lines[0] and "Traceback" not in result.output
+
+
+def test_missing_file_exits_2(tmp_path):
+    result = runner.invoke(app, ["plot", str(tmp_path / "none.h5"), "depth"])
+    assert result.exit_code == 2 and len(result.stderr.strip().splitlines()) == 1
