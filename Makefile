@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv demo test bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3
+.PHONY: venv demo test bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -36,7 +36,9 @@ clean:
 PAPER := runs/paper
 FIG := $(PAPER)/figures
 PLOT := $(BIN)/corrugate plot
-SCENARIOS := $(basename $(notdir $(wildcard configs/paper/*.yaml)))
+# longest first, so that make -j2 ends both job slots at about the same time
+LONGEST := sec4_2_roughness sec4_2_roughness_jin2005 sec4_2_traffic_fig17
+SCENARIOS := $(LONGEST) $(filter-out $(LONGEST),$(basename $(notdir $(wildcard configs/paper/*.yaml))))
 
 $(PAPER) $(FIG):
 	mkdir -p $@
@@ -71,6 +73,11 @@ sec4.1: $(SEC41)
 sec4.2: $(SEC42)
 sec4.3: $(SEC43)
 paper: sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 $(PAPER)/numbers.json
+
+# the figures REPRODUCTION.md embeds (runs/ is not in git)
+docs-figures: paper
+	mkdir -p docs/figures
+	cp $(SEC33) $(SEC34) $(SEC41) $(SEC42) $(SEC43) docs/figures/
 
 $(PAPER)/numbers.json: paper-data
 	$(BIN)/python -m corrugate.reproduction $(PAPER) -o $@

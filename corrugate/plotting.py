@@ -173,7 +173,7 @@ def plot_evolution(ax, results, label=None, drift_ax=None):
                       label=f"{name}: drift")
     ax.set_xlabel("wheel passage k [-]")
     ax.set_ylabel("peak-to-trough depth [um] (solid)")
-    drift_ax.set_ylabel("drift from the initial surface [mm] (dashed, + = rolling direction)")
+    drift_ax.set_ylabel("drift [mm] (dashed; + = rolling direction)")
     ax.legend(fontsize="small", loc="lower left")
     return ax.figure
 

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_m, drift_series_m,
+from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_m, drift_m, drift_series_m,
                        interior_slice, maximum_depth_line, peak_to_trough_m, profile_wavelength_band_m,
                        sleeper_span_profile, spectrum_peaks, undulation)
 from .passage import centre_line
@@ -27,6 +27,12 @@ from .store import open_results
 
 def _nx_dx(r):
     return int(r.attrs.get("elements_x", 21)), float(r.x_m[1] - r.x_m[0])
+
+
+def _scenario(r) -> dict:
+    import yaml
+
+    return yaml.safe_load(r.attrs["scenario_yaml"])
 
 
 def _pick(r, passages):
@@ -68,13 +74,20 @@ def periodic(r) -> dict:
     depth0 = peak_to_trough_m(r.initial_surface_depth_m, nx)
     depth = np.asarray(r["peak_to_trough_m"])
     drift = drift_series_m(r)
-    wavelength = dominant_wavelength_m(r.initial_surface_depth_m, nx, dx)
+    wavelength = _scenario(r)["irregularities"][0]["wavelength_m"]
     speed = float(r["speed_m_per_s"][0])
     passing = speed / wavelength
     k_all = np.arange(1, depth.size + 1)
     slope = np.polyfit(k_all, np.log(depth / depth0), 1)[0]
+    # Fig. 10: where Delta P peaks relative to the dips of the initial surface (the phase S_p): the shift d
+    # with Delta P(x) ~ depth(x - d); d > 0: the load peaks after the deepest point, where the wheel climbs
+    x_p = r["contact_position_m"][0]
+    depth_at_p = np.interp(x_p, r.x_m, centre_line(r.initial_surface_depth_m))
+    keep = (x_p >= nx * dx) & (x_p <= r.x_m[-1] - nx * dx)
+    lag = drift_m(depth_at_p[keep], (r["load_N"][0] - r["static_load_N"][0])[keep], dx, 0.5 * wavelength)
     out = {
         "wavelength_mm": 1e3 * wavelength, "passing_frequency_Hz": passing,
+        "load_peak_after_dip_mm": 1e3 * lag, "load_phase_after_dip_deg": 360.0 * lag / wavelength,
         "depth0_um": 1e6 * depth0,
         "depth_um": {k: 1e6 * float(depth[k - 1]) for k in picks},
         "relative_fall_per_passage": float(-slope),
@@ -151,8 +164,8 @@ def sleeper(r) -> dict:
         "wear_span_profile_nm": [1e9 * float(v - np.nanmin(w)) for v in w],
         "delta_P_at_sleeper_passing_N": amplitude_near(f, a, speed / pitch, 0.6 * (f[1] - f[0])),
     }
-    yaml_text = str(r.attrs.get("scenario_yaml", ""))
-    if "pinned_pinned_wavelength_m: 0" in yaml_text or "pinned_pinned_frequency_Hz: 2" in yaml_text:
+    flex = [it for it in _scenario(r)["irregularities"] if it["kind"] == "sleeper_flexibility"]
+    if flex and (flex[0]["pinned_pinned_wavelength_m"] or flex[0]["pinned_pinned_frequency_Hz"]):
         sel = f >= 150.0
         peak = float(f[sel][int(np.argmax(a[sel]))])
         out["delta_P_strongest_above_150_Hz"] = {"frequency_Hz": peak, "amplitude_N": float(np.max(a[sel]))}

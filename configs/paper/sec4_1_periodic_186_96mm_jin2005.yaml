@@ -6,10 +6,11 @@
 # in 100 passages; larger scales widen the worn groove until the contact leaves the 21 x 21 grid,
 # see REPRODUCTION.md). Ends held for the dynamics (rail.ends_seen_by_dynamics) so the constant wear is
 # no step at the start of the analysed rail.
-# Analysed length 0.8 m (4 to 20 wavelengths; 27.8 Hz spectral bins), run-in 1 m, the fast solver.
+# Analysed length 0.6 m (3 to 15 wavelengths; 37 Hz spectral bins), run-in 1 m, the fast solver: sized
+# for make paper within 15 minutes on 2 cores.
 name: sec4_1_periodic_186_96mm_jin2005
 passages: 100
-rail: {analysed_length_m: 0.8, ends_seen_by_dynamics: held}
+rail: {analysed_length_m: 0.6, ends_seen_by_dynamics: held}
 wear: {scale: 100}
 dynamics: {parameter_set: jin2005}
 irregularities:
