@@ -1,10 +1,10 @@
 """One interface over two backends of the contact problem of Eq. (3).
 
 `clarabel` is the reference (cvxpy + Clarabel, see reference.py); `fast` (the default) is the active-set
-normal solver of normal.py with the Gauss-Seidel tangential solver and direct steady-rolling solver of
-tangential.py and steady.py. Both take and return SI arrays on the grid (shape (ny, nx), tangential
-fields (2, ny, nx)) and report a contact area that reaches the grid border as an error instead of
-truncating it.
+normal solver of normal.py with the Gauss-Seidel tangential solver of tangential.py. For both, steady
+rolling is the fixed point of their transient steps. Both take and return SI arrays on the grid (shape
+(ny, nx), tangential fields (2, ny, nx)) and report a contact area that reaches the grid border as an
+error instead of truncating it.
 """
 
 from __future__ import annotations
@@ -87,6 +87,11 @@ class FastContactSolver(ContactSolver):
     backend = "fast"
     steady_tolerance = 1e-7
 
+    def __init__(self, grid: ContactGrid, material: Material, friction: float):
+        super().__init__(grid, material, friction)
+        self._normal = ActiveSetNormalSolver(grid, self.kernels.normal_matrix)
+        self._tangential = GaussSeidelTangentialSolver(self.kernels, friction)
+
     def steady(self, pressure, rigid_slip):
         """Fixed point of transient steps, each solved ten times tighter than the fixed point asks."""
         default = self._tangential.relative_tolerance
@@ -95,11 +100,6 @@ class FastContactSolver(ContactSolver):
             return self.steady_fixed_point(pressure, rigid_slip)
         finally:
             self._tangential.relative_tolerance = default
-
-    def __init__(self, grid: ContactGrid, material: Material, friction: float):
-        super().__init__(grid, material, friction)
-        self._normal = ActiveSetNormalSolver(grid, self.kernels.normal_matrix)
-        self._tangential = GaussSeidelTangentialSolver(self.kernels, friction)
 
     def _solve_normal(self, gap, normal_force):
         return self._normal.solve(gap, normal_force)
