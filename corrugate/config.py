@@ -24,7 +24,7 @@ import math
 from pathlib import Path
 from typing import Annotated, Literal, Optional, Union
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from .errors import InputError, from_validation_error
 
@@ -234,12 +234,20 @@ class Periodic(_Model):
 
 class Roughness(_Model):
     """Eq. (21): the paper's linear congruential generator, reproduced exactly, scaled to a peak-to-valley
-    height (paper: 0.005 mm). `seed` is R0 (paper: 1)."""
+    height (paper: 0.005 mm). `seed` is R0 (paper: 1); it must be odd, since each factor of 2 in R0
+    halves the generator's period and leaves only multiples of 2 among its values."""
 
     kind: Literal["roughness"]
     peak_to_valley_m: Annotated[float, Field(ge=0)] = 0.005e-3
     seed: Annotated[int, Field(ge=1)] = 1
     recycle_after: Annotated[int, Field(ge=1)] = 50000
+
+    @field_validator("seed")
+    @classmethod
+    def _odd_seed(cls, seed: int) -> int:
+        if seed % 2 == 0:
+            raise ValueError("must be odd (an even R0 shortens the period of the Eq. 21 generator)")
+        return seed
 
 
 class Scratch(_Model):

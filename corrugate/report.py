@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from .analysis import dominant_wavelength_m, spectrum_peaks, surface_drift_m
 from .store import open_results
 

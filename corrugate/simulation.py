@@ -21,7 +21,7 @@ import sys
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Callable, Optional
+from typing import Optional
 
 import numpy as np
 
@@ -159,11 +159,9 @@ def prepare(scenario, solver: Optional[str] = None, passages: Optional[int] = No
 
 
 def delta_load_spectrum(delta_load_N: np.ndarray, dt_s: float):
-    """The linear spectrum of Delta P, from the dynamics module (its scaling) when available."""
-    try:
-        from .dynamics import linear_spectrum
-    except ImportError:
-        from .analysis import linear_spectrum
+    """The linear spectrum of Delta P (corrugate.dynamics.linear_spectrum: its window and scaling)."""
+    from .dynamics import linear_spectrum
+
     f, a = linear_spectrum(delta_load_N, dt_s)
     return np.asarray(f, dtype=float), np.asarray(a, dtype=float)
 

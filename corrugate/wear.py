@@ -34,7 +34,3 @@ class RailWork:
         if first_cell < 0 or first_cell + nx > self.work.shape[1]:
             raise ValueError("the contact window lies outside the rail grid")
         self.work[:, first_cell:first_cell + nx] += element_work
-
-    def depth(self, coefficient_kg_per_N_m: float, density_kg_per_m3: float, scale: float = 1.0) -> np.ndarray:
-        """The wear depth of the passage on the rail grid [m] (Eq. 10 summed over the steps)."""
-        return self.work * depth_per_work(coefficient_kg_per_N_m, density_kg_per_m3, scale)

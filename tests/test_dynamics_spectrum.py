@@ -53,12 +53,9 @@ def test_scratch_is_a_half_sine_30_mm_long_and_10_um_deep():
 
 
 def test_rig_load_and_creepage_of_eqs_18_19():
-    """Eq. (18) P0 [1 + 0.05 sin(2 pi 550 t)] and Eq. (19) xi20 [1 + 0.1 sin(2 pi 1740 t)]:
-    values at a quarter period and the implied wavelengths of Sec. 3.4 (notes: 25.3 mm at
-    50 km/h, 12.8 mm at 80 km/h) to 0.5 %."""
+    """Eq. (18) P0 [1 + 0.05 sin(2 pi 550 t)] and Eq. (19) xi20 [1 + 0.1 sin(2 pi 1740 t)]: values at a
+    quarter period, to round-off (the rig wavelengths are checked end to end in test_paper_*)."""
     p0 = 102.9e3
     assert prescribed_load(0.25 / 550.0, p0) == pytest.approx(1.05 * p0, rel=1e-12)
     assert prescribed_load(0.0, p0) == pytest.approx(p0, rel=1e-12)
     assert oscillating_creepage(0.75 / 1740.0, -0.002) == pytest.approx(-0.002 * 0.9, rel=1e-12)
-    assert (50 / 3.6) / 550.0 == pytest.approx(25.3e-3, rel=5e-3)
-    assert (80 / 3.6) / 1740.0 == pytest.approx(12.8e-3, rel=5e-3)
