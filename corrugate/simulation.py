@@ -233,7 +233,9 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
             history = json.loads(f.attrs.get("resumed", "[]"))
         history.append({"after_passages": first, "command_line": command_line if command_line is not None
                         else " ".join(sys.argv),
-                        "utc": datetime.now(timezone.utc).isoformat(timespec="seconds")})
+                        "utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+                        # the passages after this one may come from other code than those before
+                        "corrugate_version": __version__, "git_revision": _git_revision()})
         writer.set_attrs(resumed=json.dumps(history))
     else:
         for p in (output, part):
