@@ -72,7 +72,7 @@ sec3.4: $(SEC34)
 sec4.1: $(SEC41)
 sec4.2: $(SEC42)
 sec4.3: $(SEC43)
-paper: sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 $(PAPER)/numbers.json
+paper: paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 $(PAPER)/numbers.json
 
 # the figures REPRODUCTION.md embeds (runs/ is not in git)
 docs-figures: paper

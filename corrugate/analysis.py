@@ -201,3 +201,29 @@ def sleeper_span_profile(results, x_m: np.ndarray, values: np.ndarray, bins: int
     which = np.minimum((frac * bins).astype(int), bins - 1)
     mean = np.array([v[keep][which == b].mean() if np.any(which == b) else np.nan for b in range(bins)])
     return (np.arange(bins) + 0.5) / bins, mean
+
+
+def wavelength_band_rms(line: np.ndarray, dx: float, shortest_m: float, longest_m: float) -> float:
+    """RMS [same unit as line] of the Fourier components of a profile's undulation with wavelengths in
+    [shortest, longest] m (Parseval: the band's share of the profile's variance)."""
+    u = undulation(line)
+    n = u.size
+    c = np.fft.rfft(u)
+    k = np.arange(c.size)
+    with np.errstate(divide="ignore"):
+        wavelength = np.where(k > 0, n * dx / np.maximum(k, 1), np.inf)
+    sel = (wavelength >= shortest_m) & (wavelength <= longest_m)
+    weight = np.where((k == 0) | ((n % 2 == 0) & (k == c.size - 1)), 1.0, 2.0)
+    return float(np.sqrt(np.sum(weight[sel] * np.abs(c[sel]) ** 2)) / n)
+
+
+def dominant_wavelength_in_band_m(line: np.ndarray, dx: float, shortest_m: float) -> float | None:
+    """Wavelength [m] of the strongest Fourier component of a profile's undulation among those longer
+    than `shortest_m` (e.g. the corrugation under a cell-scale roughness)."""
+    u = undulation(line)
+    power = np.abs(np.fft.rfft(u)) ** 2
+    k = np.arange(power.size)
+    power[(k == 0) | (u.size * dx / np.maximum(k, 1) < shortest_m)] = 0.0
+    if not np.any(power):
+        return None
+    return float(u.size * dx / int(np.argmax(power)))

@@ -124,8 +124,9 @@ def plot_depth(ax, results, passages=None, label=None):
         line = maximum_depth_line(_surface(results, k))[sl]
         ax.plot(1e3 * x[sl], 1e6 * (line - line.mean()), lw=1.1, label=f"{name}, {_passage_name(k)}")
     ax.set_xlabel("x along the rail [mm] (rolling direction +x)")
-    ax.set_ylabel("maximum depth, constant wear removed [um]")
-    ax.invert_yaxis()
+    ax.set_ylabel("maximum depth, constant wear removed [um] (down = deeper)")
+    if not ax.yaxis_inverted():  # once, also when more files are drawn on the same axes
+        ax.invert_yaxis()
     if _has_sleeper_flexibility(results):
         _mark_sleepers(ax, results)
     ax.legend(fontsize="small")

@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_m, drift_m, drift_series_m,
+from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_in_band_m, dominant_wavelength_m, drift_m,
+                       drift_series_m, wavelength_band_rms,
                        interior_slice, maximum_depth_line, peak_to_trough_m, profile_wavelength_band_m,
                        sleeper_span_profile, spectrum_peaks, undulation)
 from .passage import centre_line
@@ -118,6 +119,8 @@ def roughness(r, track_frequencies_Hz) -> dict:
         "mean_speed_km_per_h": 3.6 * float(np.mean(r["speed_m_per_s"])),
         "peak_to_trough_um": {0: 1e6 * peak_to_trough_m(r.initial_surface_depth_m, nx)},
         "rms_um": {0: 1e6 * rms(r.initial_surface_depth_m)},
+        "surface_rms_80_300mm_um": {0: 1e6 * wavelength_band_rms(centre_line(r.initial_surface_depth_m)[sl], dx,
+                                                               0.08, 0.30)},
         "band_rss_N": {}, "at_track_frequency_N": {}, "peaks_Hz": {},
         "mean_wear_per_passage_nm": 1e9 * float(np.mean(r["mean_wear_m"])),
     }
@@ -125,6 +128,7 @@ def roughness(r, track_frequencies_Hz) -> dict:
         s = r["surface_depth_m"][k - 1]
         out["peak_to_trough_um"][k] = 1e6 * float(r["peak_to_trough_m"][k - 1])
         out["rms_um"][k] = 1e6 * rms(s)
+        out["surface_rms_80_300mm_um"][k] = 1e6 * wavelength_band_rms(centre_line(s)[sl], dx, 0.08, 0.30)
         f, a = _spectrum(r, k)
         out["band_rss_N"][k] = {"70-300 Hz": band_amplitude(f, a, 70, 300), "above 400 Hz": band_amplitude(f, a, 400, 1e9)}
         out["at_track_frequency_N"][k] = {f"{t:g} Hz": amplitude_near(f, a, t, 1.5 * (f[1] - f[0]))
@@ -137,6 +141,9 @@ def roughness(r, track_frequencies_Hz) -> dict:
     out["wear_wavelengths_mm_half_variance"] = [1e3 * low, 1e3 * high]
     out["wear_dominant_wavelength_mm"] = 1e3 * dominant_wavelength_m(
         (r["surface_depth_m"][k - 1] - r.initial_surface_depth_m), nx, dx)
+    longer = dominant_wavelength_in_band_m(wear, dx, 0.04)
+    out["wear_dominant_wavelength_above_40mm_mm"] = None if longer is None else 1e3 * longer
+    out["wear_rms_80_300mm_over_total"] = wavelength_band_rms(wear, dx, 0.08, 0.30) / float(np.std(wear))
     return out
 
 
@@ -173,6 +180,17 @@ def sleeper(r) -> dict:
         out["wear_dominant_wavelength_mm"] = 1e3 * dominant_wavelength_m(
             r["surface_depth_m"][k - 1] - r.initial_surface_depth_m, nx, dx)
         out["wear_mean_over_passages_nm"] = {j: 1e9 * float(r["mean_wear_m"][j - 1]) for j in _pick(r, [1, 5, 20])}
+        # the short-pitch corrugation's envelope in the span: the wear minus its running mean over one
+        # lambda0 (which removes the lambda0 component's average), RMS in 8 bins of the span
+        lam = flex[0]["pinned_pinned_wavelength_m"] or speed / flex[0]["pinned_pinned_frequency_Hz"]
+        width = max(1, int(round(lam / dx)))
+        short = wear - np.convolve(wear, np.ones(width) / width, mode="same")
+        valid = slice(width, wear.size - width)  # away from the running mean's own end effect
+        efrac, env = sleeper_span_profile(r, r.x_m[valid], short[valid] ** 2, bins=8)
+        env = np.sqrt(env)
+        out["corrugation_rms_by_span_eighth_nm"] = [1e9 * float(v) for v in env]
+        out["corrugation_peak_at_span_fraction"] = float(efrac[int(np.nanargmax(env))])
+        out["corrugation_second_over_first_half"] = float(np.nanmean(env[4:]) / np.nanmean(env[:4]))
     return out
 
 

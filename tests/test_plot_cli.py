@@ -74,6 +74,15 @@ def test_axes_are_labelled_with_units(results_file):
         plt.close(fig)
 
 
+def test_depth_axis_points_down_also_with_overlays(results_file):
+    r = open_results(results_file)
+    fig, ax = plt.subplots()
+    plot_depth(ax, r, [2])
+    plot_depth(ax, r, [1])
+    assert ax.yaxis_inverted(), "depth grows downwards however many files are drawn"
+    plt.close(fig)
+
+
 def test_plotting_changes_no_global_style(results_file):
     before = dict(matplotlib.rcParams)
     fig, ax = plt.subplots()
