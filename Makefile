@@ -67,6 +67,29 @@ SEC43 := $(FIG)/fig19_flexibility.png $(FIG)/fig20_load_sleeper_pitch.png $(FIG)
 	$(FIG)/fig24_spectrum_pinned_pinned.png $(FIG)/fig25_pattern_pinned_pinned.png \
 	$(FIG)/fig26_depth_pinned_pinned.png
 
+# one target per figure of the paper: make fig5 ... make fig26 (fig7 and fig8 are the rig patterns)
+.PHONY: fig5 fig7 fig8 fig9 fig10 fig11 fig12 fig13 fig14 fig15 fig16 fig17 fig18 fig19 fig20 fig21 fig22 fig23 fig24 fig25 fig26
+fig5: $(FIG)/fig05_impulse_spectrum.png
+fig7 fig8: $(FIG)/fig07a_08a_rig_pattern.png $(FIG)/fig07b_08b_rig_pattern.png
+fig9: $(FIG)/fig09a_depth_40mm.png $(FIG)/fig09b_depth_81_92mm.png $(FIG)/fig09c_depth_120mm.png $(FIG)/fig09d_depth_186_96mm.png
+fig10: $(FIG)/fig10_load_81_92mm.png
+fig11: $(FIG)/fig11_spectrum_81_92mm.png $(FIG)/fig11_spectrum_81_92mm_jin2005.png
+fig12: $(FIG)/fig12_pattern_81_92mm.png
+fig13: $(FIG)/fig13_roughness.png
+fig14: $(FIG)/fig14_pattern_roughness.png
+fig15: $(FIG)/fig15_spectrum_roughness.png $(FIG)/fig15_spectrum_roughness_jin2005.png
+fig16: $(FIG)/fig16_depth_roughness.png
+fig17: $(FIG)/fig17_speeds.png
+fig18: $(FIG)/fig18_pattern_traffic.png
+fig19: $(FIG)/fig19_flexibility.png
+fig20: $(FIG)/fig20_load_sleeper_pitch.png
+fig21: $(FIG)/fig21_depth_sleeper_pitch.png
+fig22: $(FIG)/fig22_pattern_sleeper_pitch.png
+fig23: $(FIG)/fig23_load_pinned_pinned.png
+fig24: $(FIG)/fig24_spectrum_pinned_pinned.png
+fig25: $(FIG)/fig25_pattern_pinned_pinned.png
+fig26: $(FIG)/fig26_depth_pinned_pinned.png
+
 sec3.3: $(SEC33)
 sec3.4: $(SEC34)
 sec4.1: $(SEC41)
