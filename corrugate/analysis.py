@@ -123,6 +123,18 @@ def maximum_depth_line(surface: np.ndarray) -> np.ndarray:
     return np.asarray(surface).max(axis=0)
 
 
+def scenario_of(results) -> dict:
+    """The scenario a results file was made with (all defaults filled in), as a dict."""
+    import yaml
+
+    return yaml.safe_load(results.attrs.get("scenario_yaml", "") or "{}") or {}
+
+
+def irregularity_kinds(results) -> list[str]:
+    """The kinds of the irregularities of a results file's scenario, in order."""
+    return [item["kind"] for item in scenario_of(results).get("irregularities", [])]
+
+
 def file_dynamics_parameters(results):
     """The track model's parameters recorded in a results file, or None (rig mode, prescribed load)."""
     import json

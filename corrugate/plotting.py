@@ -72,7 +72,9 @@ def _mark_sleepers(ax, results, x_scale: float = 1e3) -> None:
 
 
 def _has_sleeper_flexibility(results) -> bool:
-    return "sleeper_flexibility" in str(results.attrs.get("scenario_yaml", ""))
+    from .analysis import irregularity_kinds
+
+    return "sleeper_flexibility" in irregularity_kinds(results)
 
 
 def plot_spectrum(ax, results, passages=None, label=None, max_frequency_Hz=None):

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_in_band_m, dominant_wavelength_m, drift_m,
-                       drift_series_m, wavelength_band_rms,
+                       drift_series_m, scenario_of, wavelength_band_rms,
                        interior_slice, maximum_depth_line, peak_to_trough_m, profile_wavelength_band_m,
                        sleeper_span_profile, spectrum_peaks, undulation)
 from .passage import centre_line
@@ -28,12 +28,6 @@ from .store import open_results
 
 def _nx_dx(r):
     return int(r.attrs.get("elements_x", 21)), float(r.x_m[1] - r.x_m[0])
-
-
-def _scenario(r) -> dict:
-    import yaml
-
-    return yaml.safe_load(r.attrs["scenario_yaml"])
 
 
 def _pick(r, passages):
@@ -75,7 +69,7 @@ def periodic(r) -> dict:
     depth0 = peak_to_trough_m(r.initial_surface_depth_m, nx)
     depth = np.asarray(r["peak_to_trough_m"])
     drift = drift_series_m(r)
-    wavelength = _scenario(r)["irregularities"][0]["wavelength_m"]
+    wavelength = scenario_of(r)["irregularities"][0]["wavelength_m"]
     speed = float(r["speed_m_per_s"][0])
     passing = speed / wavelength
     k_all = np.arange(1, depth.size + 1)
@@ -171,7 +165,7 @@ def sleeper(r) -> dict:
         "wear_span_profile_nm": [1e9 * float(v - np.nanmin(w)) for v in w],
         "delta_P_at_sleeper_passing_N": amplitude_near(f, a, speed / pitch, 0.6 * (f[1] - f[0])),
     }
-    flex = [it for it in _scenario(r)["irregularities"] if it["kind"] == "sleeper_flexibility"]
+    flex = [it for it in scenario_of(r)["irregularities"] if it["kind"] == "sleeper_flexibility"]
     if flex and (flex[0]["pinned_pinned_wavelength_m"] or flex[0]["pinned_pinned_frequency_Hz"]):
         sel = f >= 150.0
         peak = float(f[sel][int(np.argmax(a[sel]))])
