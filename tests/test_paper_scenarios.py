@@ -134,6 +134,16 @@ def test_sec4_3_sleeper_pitch_load_grows_with_speed(tmp_path):
         _, p = sleeper_span_profile(r, r["contact_position_m"][0], r["load_N"][0] - r["static_load_N"][0])
         ranges[v] = float(np.nanmax(p) - np.nanmin(p))
     assert ranges["33_33"] > ranges["22_22"] > 50.0, ranges
+    # and its Fig. 20 counterpart, both speeds on one axes, through the command line
+    from typer.testing import CliRunner
+
+    from corrugate.cli import app
+
+    out = tmp_path / "fig20.png"
+    result = CliRunner().invoke(app, ["plot", str(tmp_path / "sec4_3_sleeper_pitch_22_22.h5"), "load", "-o", str(out),
+                                      "--with", str(tmp_path / "sec4_3_sleeper_pitch_33_33.h5")])
+    assert result.exit_code == 0, result.stderr
+    assert out.read_bytes()[:4] == b"\x89PNG"
 
 
 def test_sec4_3_pinned_pinned_load_at_271_Hz(tmp_path):
