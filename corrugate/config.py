@@ -126,11 +126,12 @@ class Rail(_Model):
     analysed_length_m: PositiveFloat = 2.0
     run_in_length_m: Annotated[float, Field(ge=0)] = 1.0
     ends_seen_by_dynamics: Literal["smooth", "held"] = Field(
-        "smooth",
-        description="smooth: the dynamics see a smooth rail off the analysed length, so the wear of earlier "
-        "passages is a step at its start; held: off the interior (run-in and the nx - 1 end cells the "
-        "contact grid wears less) the depth of the nearest interior cell (for many passages or large wear "
-        "scales, where that step would grow with the constant wear)")
+        "held",
+        description="held (default): off the interior (run-in and the nx - 1 end cells the contact grid "
+        "wears less) the dynamics see the depth of the nearest interior cell; smooth: they see a smooth rail "
+        "off the analysed length, so the constant wear of earlier passages is a step at its start that grows "
+        "with every passage and rings the track (measured: a 120 mm corrugation grew from 2.0 to 2.8 um "
+        "in 21 passages instead of falling)")
 
 
 class Contact(_Model):

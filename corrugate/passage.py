@@ -54,7 +54,7 @@ class PassageSetup:
     lateral_oscillation: Optional[tuple[float, float]] = None   # (amplitude_ratio, frequency_Hz), Eq. (19)
     flexibility: Optional[Callable[[float], Optional[Callable]]] = None  # speed -> FL*(x_dyn) or None
     solve_contact: bool = True
-    ends_seen_by_dynamics: str = "smooth"   # "smooth" or "held", see dynamics_depth
+    ends_seen_by_dynamics: str = "held"     # "held" or "smooth", see dynamics_depth
 
     @property
     def step_m(self) -> float:
