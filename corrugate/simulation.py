@@ -225,23 +225,17 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
     digest = scenario.sha256()
     K = scenario.passages
     if resume:
-        writer, first, surface = ResultsWriter.resume(output, digest)
+        resumption = {"command_line": command_line if command_line is not None else " ".join(sys.argv),
+                      "utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+                      # the passages after this one may come from other code than those before
+                      "corrugate_version": __version__, "git_revision": _git_revision()}
+        writer, first, surface = ResultsWriter.resume(output, digest, passages=K, resumption=resumption)
         fresh = False
-        import h5py
-
-        with h5py.File(writer.part, "r") as f:
-            history = json.loads(f.attrs.get("resumed", "[]"))
-        history.append({"after_passages": first, "command_line": command_line if command_line is not None
-                        else " ".join(sys.argv),
-                        "utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
-                        # the passages after this one may come from other code than those before
-                        "corrugate_version": __version__, "git_revision": _git_revision()})
-        writer.set_attrs(resumed=json.dumps(history))
     else:
         for p in (output, part):
             if p.exists():
                 p.unlink()
-        probe_f, probe_a = delta_load_spectrum(np.zeros(prepared.n_steps), 1.0)
+        probe_f, _ = delta_load_spectrum(np.zeros(prepared.n_steps), 1.0)
         attrs = {
             "corrugate_version": __version__,
             "git_revision": _git_revision(),
@@ -263,14 +257,12 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
             "dynamics_offset_m": float(setup.dynamics_offset_m),
             "dynamics_parameters": json.dumps(setup.dynamics_params.model_dump()
                                               if setup.dynamics_params is not None else {}),
-            "passages_requested": int(K),
         }
-        writer = ResultsWriter.create(output, x=prepared.x, y=prepared.y, n_steps=prepared.n_steps,
+        writer = ResultsWriter.create(output, passages=K, x=prepared.x, y=prepared.y, n_steps=prepared.n_steps,
                                       n_frequency=probe_f.size, initial_surface=prepared.initial_surface,
                                       attrs=attrs)
         first, surface = 0, prepared.initial_surface.copy()
         fresh = True
-    writer.set_attrs(passages_requested=int(K))
     nx = setup.grid.nx
     cell_area = setup.grid.dx * setup.grid.dy
     progress.run_started(first, K)

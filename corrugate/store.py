@@ -18,21 +18,29 @@ Layout (netCDF-4 compatible: every dimension is an HDF5 dimension scale, every a
     passage_complete(passage)             1 once everything of passage k is written (the marker)
 
 Root attributes: corrugate_version, git_revision, scenario_yaml, scenario_sha256, solver_backend,
-package_versions (JSON), command_line, wear_scale, wheel, created_utc, passages_requested,
-complete_passages, run_complete, dynamics_parameters (JSON), resumed (JSON list of the resumptions:
-after how many passages, command line, time).
+package_versions (JSON), command_line, wear_scale, wheel, created_utc, passages_requested, run_complete
+(0 in a partial file, 1 in a finished one), complete_passages (set when the run finishes; in a partial
+file the markers tell), dynamics_parameters (JSON), resumed (JSON list of the resumptions: after how many
+passages, command line, time, the corrugate version and git revision that continued the run).
 
-Crash safety: a run writes `NAME.h5.partial`; passage k's arrays are written and flushed before its
-marker is set and flushed, so a passage counts only once its marker is 1. Only when all requested
-passages are complete is `run_complete` set and the file renamed to `NAME.h5` (os.replace, atomic), so
-a crash never leaves a file under the final name that looks complete. `--resume` opens the partial file
-(or re-opens a finished one to add passages), drops any passage without its marker and continues.
+Crash safety. A run writes `NAME.h5.partial`. Every per-passage array is allocated at creation for
+all requested passages, each chunk on disk at once (HDF5's early allocation; a full disk shows before the
+first passage, not hours later), so writing passage k changes only the bytes of k's chunks: no resize,
+no attribute, no other metadata is touched while the run goes on. Passage k's arrays are written,
+flushed and fsync'ed, then its `passage_complete` marker (one byte) is set and fsync'ed; a passage
+counts only once its marker is 1, and a process killed at any moment leaves the passages before it
+intact. What changes the file's structure (growing it on `--resume` with more passages, recording a
+resumption, marking the run complete) is done on a copy that then replaces the file (os.replace,
+atomic): the finished file appears under `NAME.h5` only complete, and the partial file is removed after
+it. `--resume` opens the partial file (or a finished one, to add passages), continues after the last
+complete passage and overwrites whatever an interrupted write left in the rows after it.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import shutil
 from pathlib import Path
 
 import h5py
@@ -57,6 +65,25 @@ def partial_path(path: Path) -> Path:
     return path.with_name(path.name + ".partial")
 
 
+def _scratch_path(path: Path) -> Path:
+    """Where a new version of `path` is built before it replaces `path`."""
+    return path.with_name(path.name + ".tmp")
+
+
+def _fsync(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def _early_allocation() -> h5py.h5p.PropDCID:
+    dcpl = h5py.h5p.create(h5py.h5p.DATASET_CREATE)
+    dcpl.set_alloc_time(h5py.h5d.ALLOC_TIME_EARLY)
+    return dcpl
+
+
 def _scale(f: h5py.File, name: str, data, units: str | None = None, maxshape=None, long_name: str = ""):
     ds = f.create_dataset(name, data=data, maxshape=maxshape, chunks=True if maxshape else None)
     ds.make_scale(name)
@@ -68,9 +95,11 @@ def _scale(f: h5py.File, name: str, data, units: str | None = None, maxshape=Non
 
 
 def _variable(f, name, dims, shape, units, dtype="f8", long_name=""):
+    """A per-passage array: one chunk per passage, all chunks allocated now (see the module docstring)."""
     maxshape = tuple(None if d == "passage" else s for d, s in zip(dims, shape))
     chunks = tuple(1 if d == "passage" else max(1, s) for d, s in zip(dims, shape))
-    ds = f.create_dataset(name, shape=shape, maxshape=maxshape, chunks=chunks, dtype=dtype, fillvalue=0)
+    ds = f.create_dataset(name, shape=shape, maxshape=maxshape, chunks=chunks, dtype=dtype, fillvalue=0,
+                          dcpl=_early_allocation())
     for i, d in enumerate(dims):
         ds.dims[i].attach_scale(f[d])
     if units:
@@ -80,65 +109,103 @@ def _variable(f, name, dims, shape, units, dtype="f8", long_name=""):
     return ds
 
 
+def _replace_with_edited_copy(source: Path, target: Path, edit) -> None:
+    """Copy `source`, apply edit(h5py.File) to the copy, fsync it and move it onto `target` atomically.
+    A crash at any point leaves `source` (and any old `target`) as they were."""
+    scratch = _scratch_path(target)
+    try:
+        shutil.copyfile(source, scratch)
+        with h5py.File(scratch, "r+") as f:
+            edit(f)
+        _fsync(scratch)
+        os.replace(scratch, target)
+    finally:
+        if scratch.exists():
+            scratch.unlink()
+
+
+def _set_passage_count(f: h5py.File, n: int) -> None:
+    """Grow (new chunks allocated at once) or shrink every per-passage array to n passages."""
+    old = f["passage"].shape[0]
+    for name in _passage_variables(f):
+        f[name].resize(n, axis=0)
+    f["passage"].resize((n,))
+    if n > old:
+        f["passage"][old:] = np.arange(old + 1, n + 1)
+
+
+def _complete_prefix(marker: np.ndarray) -> int:
+    """Passages 1..n are complete: the markers up to the first that is not 1."""
+    return int(np.argmin(marker == 1)) if np.any(marker != 1) else int(marker.size)
+
+
 class ResultsWriter:
-    """Appends passages to a partial results file; see the module docstring."""
+    """Writes passages into a partial results file; see the module docstring."""
 
     def __init__(self, final_path: Path, complete_passages: int):
         self.final_path = Path(final_path)
         self.part = partial_path(final_path)
         self.complete_passages = complete_passages
 
-    def _open(self) -> h5py.File:
-        return h5py.File(self.part, "r+")
-
-    def set_attrs(self, **attrs) -> None:
-        with self._open() as f:
-            for key, value in attrs.items():
-                f.attrs[key] = value
-
     # ---------------------------------------------------------------- creation and resumption
     @classmethod
-    def create(cls, final_path: Path, *, x: np.ndarray, y: np.ndarray, n_steps: int, n_frequency: int,
-               initial_surface: np.ndarray, attrs: dict) -> "ResultsWriter":
+    def create(cls, final_path: Path, *, passages: int, x: np.ndarray, y: np.ndarray, n_steps: int,
+               n_frequency: int, initial_surface: np.ndarray, attrs: dict) -> "ResultsWriter":
+        """A new partial file with room for `passages` passages, none of them complete."""
         final_path = Path(final_path)
         part = partial_path(final_path)
-        f = h5py.File(part, "w")
-        f.attrs["format"] = FORMAT
-        for key, value in attrs.items():
-            f.attrs[key] = value
-        f.attrs["complete_passages"] = 0
-        f.attrs["run_complete"] = 0
-        _scale(f, "passage", np.zeros(0, dtype="i8"), maxshape=(None,), long_name="passage number k (1-based)")
-        _scale(f, "x", x, "m", long_name="rail cell centre along the analysed rail (rolling direction +x)")
-        _scale(f, "y", y, "m", long_name="rail cell centre across the rail")
-        _scale(f, "step", np.arange(n_steps, dtype="i8"), long_name="rolling step")
-        _scale(f, "frequency_bin", np.arange(n_frequency, dtype="i8"))
-        _scale(f, "component", np.arange(2, dtype="i8"), long_name="0: x (Fx), 1: y (Fy)")
-        ny, n = initial_surface.shape
-        init = f.create_dataset("initial_surface_depth_m", data=initial_surface)
-        init.dims[0].attach_scale(f["y"])
-        init.dims[1].attach_scale(f["x"])
-        init.attrs["units"] = "m"
-        _variable(f, "surface_depth_m", ("passage", "y", "x"), (0, ny, n), "m",
-                  long_name="rail surface depth after the passage (initial + wear so far), positive = dip")
-        _variable(f, "wear_depth_m", ("passage", "y", "x"), (0, ny, n), "m", long_name="wear of the passage")
-        _variable(f, "load_N", ("passage", "step"), (0, n_steps), "N", long_name="vertical wheel-rail load P_wr")
-        _variable(f, "contact_position_m", ("passage", "step"), (0, n_steps), "m", long_name="x_P")
-        _variable(f, "time_s", ("passage", "step"), (0, n_steps), "s")
-        _variable(f, "creep_force_N", ("passage", "step", "component"), (0, n_steps, 2), "N")
-        _variable(f, "spectrum_frequency_Hz", ("passage", "frequency_bin"), (0, n_frequency), "Hz")
-        _variable(f, "delta_load_spectrum_N", ("passage", "frequency_bin"), (0, n_frequency), "N",
-                  long_name="linear spectrum of Delta P")
-        for name, units in PER_PASSAGE_SCALARS.items():
-            _variable(f, name, ("passage",), (0,), units)
-        _variable(f, "passage_complete", ("passage",), (0,), "", dtype="i1",
-                  long_name="1 once the passage is completely written")
-        f.close()
+        scratch = _scratch_path(part)
+        try:
+            with h5py.File(scratch, "w") as f:
+                f.attrs["format"] = FORMAT
+                for key, value in attrs.items():
+                    f.attrs[key] = value
+                f.attrs["passages_requested"] = int(passages)
+                f.attrs["run_complete"] = 0
+                _scale(f, "passage", np.arange(1, passages + 1, dtype="i8"), maxshape=(None,),
+                       long_name="passage number k (1-based)")
+                _scale(f, "x", x, "m", long_name="rail cell centre along the analysed rail (rolling direction +x)")
+                _scale(f, "y", y, "m", long_name="rail cell centre across the rail")
+                _scale(f, "step", np.arange(n_steps, dtype="i8"), long_name="rolling step")
+                _scale(f, "frequency_bin", np.arange(n_frequency, dtype="i8"))
+                _scale(f, "component", np.arange(2, dtype="i8"), long_name="0: x (Fx), 1: y (Fy)")
+                ny, n = initial_surface.shape
+                init = f.create_dataset("initial_surface_depth_m", data=initial_surface)
+                init.dims[0].attach_scale(f["y"])
+                init.dims[1].attach_scale(f["x"])
+                init.attrs["units"] = "m"
+                K = int(passages)
+                _variable(f, "surface_depth_m", ("passage", "y", "x"), (K, ny, n), "m",
+                          long_name="rail surface depth after the passage (initial + wear so far), positive = dip")
+                _variable(f, "wear_depth_m", ("passage", "y", "x"), (K, ny, n), "m",
+                          long_name="wear of the passage")
+                _variable(f, "load_N", ("passage", "step"), (K, n_steps), "N",
+                          long_name="vertical wheel-rail load P_wr")
+                _variable(f, "contact_position_m", ("passage", "step"), (K, n_steps), "m", long_name="x_P")
+                _variable(f, "time_s", ("passage", "step"), (K, n_steps), "s")
+                _variable(f, "creep_force_N", ("passage", "step", "component"), (K, n_steps, 2), "N")
+                _variable(f, "spectrum_frequency_Hz", ("passage", "frequency_bin"), (K, n_frequency), "Hz")
+                _variable(f, "delta_load_spectrum_N", ("passage", "frequency_bin"), (K, n_frequency), "N",
+                          long_name="linear spectrum of Delta P")
+                for name, units in PER_PASSAGE_SCALARS.items():
+                    _variable(f, name, ("passage",), (K,), units)
+                _variable(f, "passage_complete", ("passage",), (K,), "", dtype="i1",
+                          long_name="1 once the passage is completely written")
+            _fsync(scratch)
+            os.replace(scratch, part)
+        finally:
+            if scratch.exists():
+                scratch.unlink()
         return cls(final_path, 0)
 
     @classmethod
-    def resume(cls, final_path: Path, scenario_sha256: str) -> tuple["ResultsWriter", int, np.ndarray]:
-        """Open for appending; returns the writer, the number of complete passages and the last surface."""
+    def resume(cls, final_path: Path, scenario_sha256: str, *, passages: int,
+               resumption: dict) -> tuple["ResultsWriter", int, np.ndarray]:
+        """Continue a run: returns the writer, the number of complete passages and the last surface.
+
+        The partial file (or the finished one, to add passages) gets room for `passages` passages and
+        `resumption` appended to its `resumed` list, both on a copy that replaces it (see the module
+        docstring)."""
         final_path = Path(final_path)
         part = partial_path(final_path)
         source = part if part.exists() else final_path
@@ -148,6 +215,7 @@ class ResultsWriter:
             with h5py.File(source, "r") as f:
                 stored = str(f.attrs.get("scenario_sha256", ""))
                 fmt = f.attrs.get("format")
+                n_complete = _complete_prefix(f["passage_complete"][...]) if fmt == FORMAT else 0
         except OSError as error:
             raise InputError("--resume", f"cannot open {source} ({error})") from None
         if fmt != FORMAT:
@@ -158,61 +226,60 @@ class ResultsWriter:
                 f"the scenario differs from the one {source.name} was made with "
                 f"(scenario hash {scenario_sha256[:12]} vs {stored[:12]}); use another output name",
             )
+        rows = max(int(passages), n_complete)
+
+        def reopen(f: h5py.File) -> None:
+            _set_passage_count(f, rows)
+            f["passage_complete"][n_complete:] = 0  # rows after the complete ones are rewritten
+            history = json.loads(f.attrs.get("resumed", "[]"))
+            f.attrs["resumed"] = json.dumps(history + [dict(resumption, after_passages=n_complete)])
+            f.attrs["passages_requested"] = int(passages)
+            f.attrs["run_complete"] = 0
+
+        _replace_with_edited_copy(source, part, reopen)
         if source == final_path:
-            os.replace(final_path, part)
-        f = h5py.File(part, "r+")
-        marker = f["passage_complete"][...]
-        n_complete = int(np.argmin(marker == 1)) if np.any(marker != 1) else int(marker.size)
-        for name in _passage_variables(f):
-            f[name].resize(n_complete, axis=0)
-        f["passage"].resize((n_complete,))
-        f.attrs["complete_passages"] = n_complete
-        f.attrs["run_complete"] = 0
-        if n_complete:
-            surface = np.array(f["surface_depth_m"][n_complete - 1])
-        else:
-            surface = np.array(f["initial_surface_depth_m"][...])
-        f.close()
+            final_path.unlink()  # its passages now live in the partial file
+        with h5py.File(part, "r") as f:
+            surface = np.array(f["surface_depth_m"][n_complete - 1] if n_complete
+                               else f["initial_surface_depth_m"][...])
         return cls(final_path, n_complete), n_complete, surface
 
     # ---------------------------------------------------------------- appending
     def append(self, k: int, arrays: dict, scalars: dict) -> None:
-        """Write passage index k (0-based), then set its completion marker. The file is open only
-        while a passage is written, so a crash during the computation cannot damage it."""
-        with self._open() as f:
-            self._append(f, k, arrays, scalars)
+        """Write passage index k (0-based) into its preallocated rows, then set its completion marker.
+        The file is open only while a passage is written, so a crash during the computation cannot
+        touch it, and a crash during the write leaves passage k unmarked."""
+        with h5py.File(self.part, "r+") as f:
+            if k >= f["passage"].shape[0]:
+                raise RuntimeError(f"passage index {k} beyond the {f['passage'].shape[0]} allocated")
+            for name, value in {**arrays, **scalars}.items():
+                value = np.asarray(value)
+                if f[name].shape[1:] != value.shape:
+                    raise RuntimeError(f"{name}: shape {value.shape} differs from the file's {f[name].shape[1:]}")
+                f[name][k] = value
+            f.flush()
+            _fsync(self.part)
+            f["passage_complete"][k] = 1
+        _fsync(self.part)
         self.complete_passages = k + 1
 
-    @staticmethod
-    def _append(f: h5py.File, k: int, arrays: dict, scalars: dict) -> None:
-        n = k + 1
-        for name in _passage_variables(f):
-            f[name].resize(n, axis=0)
-        f["passage"].resize((n,))
-        f["passage"][k] = k + 1
-        for name, value in arrays.items():
-            value = np.asarray(value)
-            if f[name].shape[1:] != value.shape:
-                raise RuntimeError(f"{name}: shape {value.shape} differs from the file's {f[name].shape[1:]}")
-            f[name][k] = value
-        for name, value in scalars.items():
-            f[name][k] = value
-        f.flush()
-        f["passage_complete"][k] = 1
-        f.attrs["complete_passages"] = n
-        f.flush()
-
     def finish(self, passages_requested: int) -> Path:
-        """Mark the run complete if all requested passages are written and move it into place."""
-        done = self.complete_passages >= passages_requested
-        with self._open() as f:
-            f.attrs["passages_requested"] = passages_requested
-            if done:
-                f.attrs["run_complete"] = 1
-        if done:
-            os.replace(self.part, self.final_path)
-            return self.final_path
-        return self.part
+        """If all requested passages are written: the finished file (run_complete = 1, its complete
+        passages only; a resume that asked for fewer passages than the file had keeps them all)
+        replaces any old NAME.h5 and the partial file is removed. Else the partial file stays."""
+        n = self.complete_passages
+        if n < passages_requested:
+            return self.part
+
+        def complete(f: h5py.File) -> None:
+            _set_passage_count(f, n)
+            f.attrs["passages_requested"] = int(passages_requested)
+            f.attrs["complete_passages"] = n
+            f.attrs["run_complete"] = 1
+
+        _replace_with_edited_copy(self.part, self.final_path, complete)
+        self.part.unlink()
+        return self.final_path
 
 
 def _passage_variables(f: h5py.File) -> list[str]:
@@ -234,9 +301,7 @@ class Results:
             if f.attrs.get("format") != FORMAT:
                 raise InputError(str(path), "not a corrugate results file")
             self.attrs = {k: (v.item() if hasattr(v, "item") else v) for k, v in f.attrs.items()}
-            marker = f["passage_complete"][...]
-            self.complete_passages = (int(np.argmin(marker == 1)) if np.any(marker != 1)
-                                      else int(marker.size))
+            self.complete_passages = _complete_prefix(f["passage_complete"][...])
             n = self.complete_passages
             self.x_m = f["x"][...]
             self.y_m = f["y"][...]
@@ -252,7 +317,8 @@ class Results:
         return json.loads(self.attrs.get("package_versions", "{}"))
 
     def to_xarray(self):
-        """The file as an xarray.Dataset (h5netcdf engine), all passages including incomplete ones."""
+        """The file as an xarray.Dataset (h5netcdf engine). In a partial file every allocated passage
+        is there, the incomplete ones too: `passage_complete` tells which."""
         import xarray as xr
 
         return xr.open_dataset(self.path, engine="h5netcdf", phony_dims="access")

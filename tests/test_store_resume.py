@@ -1,8 +1,11 @@
 """The results file: readable by xarray (h5netcdf), provenance at the root, passages counted only once
-marked complete, and a run killed with SIGKILL then resumed equal bit for bit to an uninterrupted run."""
+marked complete, a run killed with SIGKILL (between passages, or in the middle of writing one) then
+resumed equal bit for bit to an uninterrupted run, and the byte-level reason: writing a passage changes
+only that passage's chunks."""
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -135,3 +138,131 @@ def test_resume_refuses_another_scenario_and_file_reads_with_xarray(tmp_path):
     assert proc.returncode == 0, err
     with h5py.File(out, "r") as f:
         assert f["surface_depth_m"].shape[0] == 2 and int(f.attrs["run_complete"]) == 1
+
+
+# A child process that kills itself with SIGKILL in the middle of writing passage 3: after four of its
+# arrays are written and before its marker, the worst moment for the file.
+KILL_WHILE_WRITING = """\
+import os, signal, sys
+import h5py
+from corrugate import store
+from corrugate.cli import main
+
+state = {"passage": None, "writes": 0}
+append, setitem = store.ResultsWriter.append, h5py.Dataset.__setitem__
+
+def append_watched(self, k, arrays, scalars):
+    state["passage"], state["writes"] = k, 0
+    return append(self, k, arrays, scalars)
+
+def setitem_watched(self, key, value):
+    setitem(self, key, value)
+    if state["passage"] == 2:
+        state["writes"] += 1
+        if state["writes"] == 4:
+            os.kill(os.getpid(), signal.SIGKILL)
+
+store.ResultsWriter.append = append_watched
+h5py.Dataset.__setitem__ = setitem_watched
+sys.argv = ["corrugate"] + sys.argv[1:]
+main()
+"""
+
+
+def test_sigkill_in_the_middle_of_writing_a_passage_loses_nothing_before_it(tmp_path):
+    scenario = tmp_path / "tiny.yaml"
+    scenario.write_text(SCENARIO.format(passages=4))
+    reference, killed = tmp_path / "reference.h5", tmp_path / "killed.h5"
+    proc = _cli("run", str(scenario), "-o", str(reference), "--no-progress")
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 0, err
+
+    proc = subprocess.run([sys.executable, "-c", KILL_WHILE_WRITING, "run", str(scenario), "-o", str(killed),
+                           "--no-progress"], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == -signal.SIGKILL, proc.stderr
+    partial = killed.with_name(killed.name + ".partial")
+    assert not killed.exists() and partial.exists()
+    from corrugate import open_results
+
+    torn = open_results(partial)  # the file opens: no metadata was being changed
+    assert torn.complete_passages == 2
+    ref = _read(reference)
+    # passages 1 and 2 are there bit for bit; passage 3 is unmarked although part of it is written
+    for name in ARRAYS:
+        if name != "passage_complete":  # the reader keeps the markers to itself
+            np.testing.assert_array_equal(torn[name], ref[name][:2], err_msg=name)
+    with h5py.File(partial, "r") as f:
+        assert list(f["passage_complete"][...]) == [1, 1, 0, 0]
+        assert np.any(f["surface_depth_m"][2] != 0), "the kill came after passage 3 began to be written"
+
+    proc = _cli("run", str(scenario), "-o", str(killed), "--resume", "--no-progress")
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 0, err
+    resumed = _read(killed)
+    differ = [name for name in ARRAYS if not np.array_equal(ref[name], resumed[name])]
+    assert not differ, f"arrays differ after a torn write and resume: {differ}"
+
+
+def _tiny_writer(path: Path, passages: int):
+    from corrugate.store import ResultsWriter
+
+    rng = np.random.default_rng(1)
+    writer = ResultsWriter.create(path, passages=passages, x=np.arange(40) * 8e-4, y=np.arange(5) * 8e-4,
+                                  n_steps=30, n_frequency=16, initial_surface=np.zeros((5, 40)),
+                                  attrs={"scenario_sha256": "abc"})
+
+    def passage(k):
+        arrays = {"surface_depth_m": rng.random((5, 40)), "wear_depth_m": rng.random((5, 40)),
+                  "load_N": rng.random(30), "contact_position_m": rng.random(30), "time_s": rng.random(30),
+                  "creep_force_N": rng.random((30, 2)), "spectrum_frequency_Hz": rng.random(16),
+                  "delta_load_spectrum_N": rng.random(16)}
+        scalars = {"speed_m_per_s": 22.2, "static_load_N": 1e5, "peak_to_trough_m": 1e-6, "mean_wear_m": 1e-9,
+                   "frictional_work_J": 150.0, "wear_volume_m3": 1e-12}
+        return arrays, scalars
+
+    return writer, passage
+
+
+def test_writing_a_passage_changes_only_the_bytes_of_its_own_chunks(tmp_path):
+    """The crash-safety argument of corrugate.store, checked on the bytes: between two passages the
+    file differs only inside passage 2's chunks (data and marker), so no metadata is ever in flight."""
+    writer, passage = _tiny_writer(tmp_path / "r.h5", passages=3)
+    writer.append(0, *passage(0))
+    before = np.frombuffer(writer.part.read_bytes(), np.uint8)
+    writer.append(1, *passage(1))
+    after = np.frombuffer(writer.part.read_bytes(), np.uint8)
+    assert before.size == after.size, "the file must not grow while passages are written"
+    changed = np.flatnonzero(before != after)
+    inside = np.zeros(after.size, bool)
+    with h5py.File(writer.part, "r") as f:
+        names = [n for n, d in f.items() if isinstance(d, h5py.Dataset) and d.maxshape[0] is None and n != "passage"]
+        for name in names:
+            info = f[name].id.get_chunk_info_by_coord((1,) + (0,) * (f[name].ndim - 1))
+            inside[info.byte_offset:info.byte_offset + info.size] = True
+    assert len(names) == 15 and changed.size > 0
+    assert inside[changed].all(), f"{np.count_nonzero(~inside[changed])} bytes changed outside passage 2's chunks"
+
+
+def test_resume_asking_for_fewer_passages_keeps_every_passage_written(tmp_path):
+    from corrugate.store import ResultsWriter
+
+    final = tmp_path / "r.h5"
+    writer, passage = _tiny_writer(final, passages=3)
+    for k in range(3):
+        writer.append(k, *passage(k))
+    assert writer.finish(3) == final and not writer.part.exists()
+    before = _read_all(final)
+    writer, first, surface = ResultsWriter.resume(final, "abc", passages=2, resumption={"command_line": "test"})
+    assert first == 3 and not final.exists()
+    np.testing.assert_array_equal(surface, before["surface_depth_m"][2])
+    assert writer.finish(2) == final
+    after = _read_all(final)
+    for name, value in before.items():
+        np.testing.assert_array_equal(after[name], value, err_msg=name)
+    with h5py.File(final, "r") as f:
+        assert json.loads(f.attrs["resumed"])[0]["after_passages"] == 3 and int(f.attrs["run_complete"]) == 1
+
+
+def _read_all(path: Path) -> dict:
+    with h5py.File(path, "r") as f:
+        return {name: d[...] for name, d in f.items() if isinstance(d, h5py.Dataset)}
