@@ -15,7 +15,7 @@ Conventions
   is otherwise ambiguous). d > 0: the profile moved in the rolling direction (+x).
 - Dominant wavelength: of the strongest Fourier component of the interior centre line; `corrugate info`
   reports the drift from the initial profile with max_lag_m = half of the initial dominant wavelength.
-- Spectral peaks: local maxima of an amplitude spectrum (the zero-frequency bin excluded), strongest first.
+- Spectra and their peaks: corrugate.dynamics.spectrum (one convention for the whole project).
 """
 
 from __future__ import annotations
@@ -79,31 +79,6 @@ def surface_drift_m(initial: np.ndarray, surface: np.ndarray, nx: int, dx: float
     """Drift of the centre-line undulation of `surface` relative to `initial`, over the interior."""
     sl = interior_slice(initial.shape[1], nx)
     return drift_m(centre_line(initial)[sl], centre_line(surface)[sl], dx, max_lag_m)
-
-
-def spectrum_peaks(frequency_Hz: np.ndarray, amplitude: np.ndarray, n: int = 5) -> list[float]:
-    """Frequencies [Hz] of the n largest local maxima of the amplitude spectrum, strongest first."""
-    f = np.asarray(frequency_Hz, dtype=float)
-    a = np.asarray(amplitude, dtype=float)
-    if a.size < 3:
-        return []
-    inner = np.arange(1, a.size - 1)
-    is_peak = (a[inner] > a[inner - 1]) & (a[inner] >= a[inner + 1]) & (f[inner] > 0)
-    peaks = inner[is_peak]
-    order = peaks[np.argsort(-a[peaks], kind="stable")]
-    return [float(f[i]) for i in order[:n]]
-
-
-def linear_spectrum(signal: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray]:
-    """Single-sided amplitude spectrum: |FFT| * 2 / N (a sine of amplitude A gives A at its bin);
-    mean not removed (the zero bin is the mean). Used when the dynamics module offers none."""
-    x = np.asarray(signal, dtype=float)
-    n = x.size
-    amp = np.abs(np.fft.rfft(x)) * 2.0 / n
-    amp[0] /= 2.0
-    if n % 2 == 0:
-        amp[-1] /= 2.0
-    return np.fft.rfftfreq(n, dt_s), amp
 
 
 def dominant_wavelength_m(surface: np.ndarray, nx: int, dx: float) -> float | None:

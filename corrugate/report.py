@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from .analysis import dominant_wavelength_m, spectrum_peaks, surface_drift_m
+from .analysis import dominant_wavelength_m, surface_drift_m
+from .dynamics.spectrum import spectrum_peaks
 from .store import open_results
 
 
@@ -15,7 +16,7 @@ def info_summary(path, n_peaks: int = 5) -> dict:
     dx = float(r.x_m[1] - r.x_m[0]) if r.x_m.size > 1 else 0.0
     wavelength = dominant_wavelength_m(r.initial_surface_depth_m, nx, dx) if dx else None
     for k in range(r.complete_passages):
-        peaks = spectrum_peaks(r["spectrum_frequency_Hz"][k], r["delta_load_spectrum_N"][k], n_peaks)
+        peaks = spectrum_peaks(r["spectrum_frequency_Hz"][k], r["delta_load_spectrum_N"][k], n_peaks)  # above 10 Hz
         delta = r["load_N"][k] - r["static_load_N"][k]
         per_passage.append({
             "passage": k + 1,

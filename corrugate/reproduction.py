@@ -21,7 +21,8 @@ import numpy as np
 from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_in_band_m, dominant_wavelength_m, drift_m,
                        drift_series_m, scenario_of, wavelength_band_rms,
                        interior_slice, maximum_depth_line, peak_to_trough_m, profile_wavelength_band_m,
-                       sleeper_span_profile, spectrum_peaks, undulation)
+                       sleeper_span_profile, undulation)
+from .dynamics import VehicleTrackParameters, natural_frequencies_Hz, spectrum_peaks
 from .passage import centre_line
 from .store import open_results
 
@@ -41,8 +42,7 @@ def _spectrum(r, k):
 def impulse(r) -> dict:
     """Fig. 5: the strongest spectral peaks of Delta P (above 10 Hz, strongest first)."""
     f, a = _spectrum(r, 1)
-    sel = f >= 10.0
-    peaks = spectrum_peaks(f[sel], a[sel], n=4)
+    peaks = spectrum_peaks(f, a, n=4, min_frequency_Hz=10.0)
     return {"peaks_Hz": peaks, "bin_Hz": float(f[1] - f[0])}
 
 
@@ -99,10 +99,22 @@ def periodic(r) -> dict:
     return out
 
 
-def roughness(r, track_frequencies_Hz) -> dict:
+PAPER_TRACK_FREQUENCIES_HZ = (118.67, 271.27)  # Fig. 5
+
+
+def model_track_frequencies_Hz(r) -> list[float]:
+    """The Fig. 5 peaks of the track model the file was run with (its stored dynamics parameters),
+    from the linear analysis (corrugate.dynamics.natural_frequencies_Hz)."""
+    params = VehicleTrackParameters.model_validate(json.loads(r.attrs["dynamics_parameters"]))
+    return natural_frequencies_Hz(params, 2, float(r["speed_m_per_s"][0]))
+
+
+def roughness(r) -> dict:
     """Sec. 4.2: the levelling (peak to trough and RMS of the centre-line undulation), the spectrum of
-    Delta P by band and at the track frequencies, and the wavelengths of the wear pattern."""
+    Delta P by band and at the track frequencies (the paper's and the model's own), and the wavelengths
+    of the wear pattern."""
     nx, dx = _nx_dx(r)
+    model_frequencies = model_track_frequencies_Hz(r)
     sl = interior_slice(r.x_m.size, nx)
     picks = _pick(r, [1, 10, 30, 50])
 
@@ -115,6 +127,7 @@ def roughness(r, track_frequencies_Hz) -> dict:
         "rms_um": {0: 1e6 * rms(r.initial_surface_depth_m)},
         "surface_rms_80_300mm_um": {0: 1e6 * wavelength_band_rms(centre_line(r.initial_surface_depth_m)[sl], dx,
                                                                0.08, 0.30)},
+        "model_track_frequencies_Hz": model_frequencies,
         "band_rss_N": {}, "at_track_frequency_N": {}, "peaks_Hz": {},
         "mean_wear_per_passage_nm": 1e9 * float(np.mean(r["mean_wear_m"])),
     }
@@ -125,10 +138,11 @@ def roughness(r, track_frequencies_Hz) -> dict:
         out["surface_rms_80_300mm_um"][k] = 1e6 * wavelength_band_rms(centre_line(s)[sl], dx, 0.08, 0.30)
         f, a = _spectrum(r, k)
         out["band_rss_N"][k] = {"70-300 Hz": band_amplitude(f, a, 70, 300), "above 400 Hz": band_amplitude(f, a, 400, 1e9)}
-        out["at_track_frequency_N"][k] = {f"{t:g} Hz": amplitude_near(f, a, t, 1.5 * (f[1] - f[0]))
-                                          for t in track_frequencies_Hz}
-        sel = f >= 30.0
-        out["peaks_Hz"][k] = spectrum_peaks(f[sel], a[sel], n=4)
+        out["at_track_frequency_N"][k] = {
+            f"{label} {t:.1f} Hz": amplitude_near(f, a, t, 1.5 * (f[1] - f[0]))
+            for label, frequencies in (("paper", PAPER_TRACK_FREQUENCIES_HZ), ("model", model_frequencies))
+            for t in frequencies}
+        out["peaks_Hz"][k] = spectrum_peaks(f, a, n=4, min_frequency_Hz=30.0)
     k = r.complete_passages
     wear = centre_line(r["surface_depth_m"][k - 1] - r.initial_surface_depth_m)[sl]
     low, high = profile_wavelength_band_m(wear, dx, share=0.5)
@@ -206,11 +220,9 @@ def collect(folder) -> dict:
     for w in ("40mm", "81_92mm", "120mm", "186_96mm", "81_92mm_jin2005", "186_96mm_jin2005"):
         if (r := have(f"sec4_1_periodic_{w}")) is not None:
             out[f"sec4_1_periodic_{w}"] = periodic(r)
-    track = {"sec4_2_roughness": (118.0, 271.0, 119.0, 283.0), "sec4_2_traffic_fig17": (118.0, 271.0, 119.0, 283.0),
-             "sec4_2_roughness_jin2005": (118.0, 271.0, 122.0, 379.0)}
-    for name, freqs in track.items():
+    for name in ("sec4_2_roughness", "sec4_2_traffic_fig17", "sec4_2_roughness_jin2005"):
         if (r := have(name)) is not None:
-            out[name] = roughness(r, freqs)
+            out[name] = roughness(r)
     for name in ("sec4_3_sleeper_pitch_22_22", "sec4_3_sleeper_pitch_33_33", "sec4_3_pinned_pinned"):
         if (r := have(name)) is not None:
             out[name] = sleeper(r)

@@ -4,7 +4,8 @@ for every candidate reading of C_H and of the Table 1 masses, and against the li
 import numpy as np
 import pytest
 
-from corrugate.dynamics import impulse_load_spectrum, impulse_test, load_parameter_set, spectrum_peaks
+from corrugate.dynamics import (impulse_load_spectrum, impulse_test, load_parameter_set,
+                                natural_frequencies_Hz, spectrum_peaks)
 
 FIG5_HZ = (118.67, 271.27)
 MASSES = {"per wheel": (19600.0, 1400.0), "per wheelset halved": (9800.0, 700.0)}
@@ -98,3 +99,7 @@ def test_jin2005_fig5_reproduces_both_peaks():
     found = np.array(impulse_test(load_parameter_set("jin2005_fig5")).peaks_Hz[:2])
     for target in FIG5_HZ:
         assert np.min(np.abs(found - target)) / target < 0.05, (found, target)
+    # natural_frequencies_Hz (the linear analysis the reproduction uses as the model's track
+    # frequencies) gives the same two peaks within 2 %, the time- vs frequency-domain bound
+    np.testing.assert_allclose(natural_frequencies_Hz(load_parameter_set("jin2005_fig5")), np.sort(found),
+                               rtol=0.02)

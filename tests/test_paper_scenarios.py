@@ -19,7 +19,8 @@ from corrugate.analysis import (dominant_wavelength_m, drift_series_m, interior_
                                 undulation)
 from corrugate.geometry import scenario_creepages
 from corrugate.passage import centre_line
-from corrugate.reproduction import impulse
+from corrugate.dynamics import load_parameter_set, natural_frequencies_Hz
+from corrugate.reproduction import impulse, model_track_frequencies_Hz
 from corrugate.simulation import run
 
 PAPER = Path(__file__).resolve().parents[1] / "configs" / "paper"
@@ -111,6 +112,13 @@ def test_sec4_2_roughness_levels_out(tmp_path, name):
     rms = [np.sqrt(np.mean(undulation(centre_line(s)[sl]) ** 2))
            for s in [r.initial_surface_depth_m, *r["surface_depth_m"]]]
     assert np.all(np.diff(rms) < 0), rms
+    # REPRODUCTION.md reads Delta P at the model's own track frequencies: those of the parameters stored in
+    # the file must be those of the scenario's parameter set (to 1e-9: the same linear analysis, rebuilt
+    # from the file's JSON; any lost or altered parameter would move them)
+    parameter_set = load_scenario(PAPER / f"{name}.yaml").dynamics.parameter_set
+    np.testing.assert_allclose(model_track_frequencies_Hz(r),
+                               natural_frequencies_Hz(load_parameter_set(parameter_set), 2, r["speed_m_per_s"][0]),
+                               rtol=1e-9)
 
 
 def test_sec4_2_traffic_speeds(tmp_path):

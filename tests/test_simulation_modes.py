@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import corrugate
-from corrugate.analysis import linear_spectrum, spectrum_peaks
+from corrugate.dynamics import linear_spectrum, spectrum_peaks
 from corrugate.config import scenario_from_dict
 
 SHORT = {"rail": {"analysed_length_m": 0.04, "run_in_length_m": 0.05},

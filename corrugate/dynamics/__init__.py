@@ -10,7 +10,7 @@ Public API (SI units throughout):
 * impulse test (Fig. 5): `scratch_depth`, `impulse_test`, `linear_spectrum`, `spectrum_peaks`
 * track flexibility (Fig. 19, Eqs. 22-24): `static_flexibility`, `sleeper_flexibility_function`
 * linear analysis about the static state: `load_receptance` (alias `receptance`),
-  `rail_receptance`, `impulse_load_spectrum`
+  `rail_receptance`, `impulse_load_spectrum`, `natural_frequencies_Hz` (the model's Fig. 5 peaks)
 """
 
 from .excitation import oscillating_creepage, prescribed_load, scratch_depth
@@ -18,6 +18,7 @@ from .flexibility import StaticFlexibility, sleeper_flexibility_function, static
 from .frequency import (
     impulse_load_spectrum,
     load_receptance,
+    natural_frequencies_Hz,
     rail_receptance,
 )
 from .impulse import ImpulseResult, impulse_test
@@ -38,6 +39,7 @@ __all__ = [
     "linear_spectrum",
     "load_parameter_set",
     "load_receptance",
+    "natural_frequencies_Hz",
     "oscillating_creepage",
     "prescribed_load",
     "rail_receptance",

@@ -115,3 +115,20 @@ def impulse_load_spectrum(
     h = load_receptance(params, frequencies_Hz, position_m)
     r = half_sine_spectrum(frequencies_Hz, scratch_length_m / speed_m_per_s, scratch_depth_m)
     return 2.0 * np.abs(h * r) / record_s
+
+
+def natural_frequencies_Hz(
+    params: VehicleTrackParameters, count: int = 2, speed_m_per_s: float = 22.222
+) -> list[float]:
+    """The `count` strongest peaks, ascending, of the linear impulse spectrum of Sec. 3.3 (the
+    counterpart of Fig. 5's 118.67 and 271.27 Hz): |H(f) R(f)| for the default scratch at mid-span,
+    as in `impulse.impulse_test`, on a 0.25 Hz grid from 5 Hz to 2 kHz."""
+    from .passage import default_start_position_m
+    from .spectrum import spectrum_peaks
+
+    sleepers = params.sleeper_positions_m
+    first = sleepers[np.searchsorted(sleepers, default_start_position_m(params) + 0.5)]
+    frequencies = np.arange(5.0, 2000.0, 0.25)
+    amplitude = impulse_load_spectrum(params, frequencies, first + 0.5 * params.sleeper_pitch_m,
+                                      speed_m_per_s, record_s=0.5)
+    return sorted(spectrum_peaks(frequencies, amplitude, count))

@@ -48,10 +48,12 @@ def spectrum_peaks(
     """
     f = np.asarray(frequency_Hz, dtype=float)
     a = np.asarray(amplitude, dtype=float)
-    df = f[1] - f[0]
     band = f >= min_frequency_Hz
     if max_frequency_Hz is not None:
         band &= f <= max_frequency_Hz
+    if a.size < 3 or not np.any(band):
+        return []
+    df = f[1] - f[0]
     index, _ = find_peaks(
         np.where(band, a, 0.0),
         distance=max(1, int(round(min_separation_Hz / df))),
