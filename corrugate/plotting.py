@@ -21,6 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from .analysis import interior_slice, maximum_depth_line, sleeper_positions_m
+from .atomic import atomic_output
 from .errors import InputError
 
 KINDS = ("spectrum", "load", "depth", "pattern", "evolution", "speeds", "flexibility")
@@ -277,6 +278,9 @@ def save_figure(results_paths, kind: str, output_path, passages=None, max_freque
                     plot_depth(ax, r, passages)
             if kind != "spectrum" and len(all_results) == 1:
                 ax.set_title(_label(first), fontsize="medium")
-    fig.savefig(output_path, dpi=dpi)
-    plt.close(fig)
+    try:
+        with atomic_output(output_path) as tmp:
+            fig.savefig(tmp, dpi=dpi)
+    finally:
+        plt.close(fig)
     return output_path

@@ -23,6 +23,7 @@ from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_in_ba
                        interior_slice, maximum_depth_line, peak_to_trough_m, profile_wavelength_band_m,
                        sleeper_span_profile, undulation)
 from .dynamics import VehicleTrackParameters, natural_frequencies_Hz, spectrum_peaks
+from .atomic import atomic_output
 from .passage import centre_line
 from .store import open_results
 
@@ -238,7 +239,8 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     text = json.dumps(collect(args.folder), indent=1)
     if args.output:
-        Path(args.output).write_text(text + "\n")
+        with atomic_output(args.output) as tmp:
+            tmp.write_text(text + "\n")
     else:
         print(text)
     return 0

@@ -39,13 +39,13 @@ complete passage and overwrites whatever an interrupted write left in the rows a
 from __future__ import annotations
 
 import json
-import os
 import shutil
 from pathlib import Path
 
 import h5py
 import numpy as np
 
+from .atomic import atomic_output, fsync
 from .errors import InputError
 
 FORMAT = "corrugate-results-1"
@@ -63,19 +63,6 @@ PER_PASSAGE_SCALARS = {
 def partial_path(path: Path) -> Path:
     path = Path(path)
     return path.with_name(path.name + ".partial")
-
-
-def _scratch_path(path: Path) -> Path:
-    """Where a new version of `path` is built before it replaces `path`."""
-    return path.with_name(path.name + ".tmp")
-
-
-def _fsync(path: Path) -> None:
-    fd = os.open(path, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
 
 
 def _early_allocation() -> h5py.h5p.PropDCID:
@@ -112,16 +99,10 @@ def _variable(f, name, dims, shape, units, dtype="f8", long_name=""):
 def _replace_with_edited_copy(source: Path, target: Path, edit) -> None:
     """Copy `source`, apply edit(h5py.File) to the copy, fsync it and move it onto `target` atomically.
     A crash at any point leaves `source` (and any old `target`) as they were."""
-    scratch = _scratch_path(target)
-    try:
+    with atomic_output(target, durable=True) as scratch:
         shutil.copyfile(source, scratch)
         with h5py.File(scratch, "r+") as f:
             edit(f)
-        _fsync(scratch)
-        os.replace(scratch, target)
-    finally:
-        if scratch.exists():
-            scratch.unlink()
 
 
 def _set_passage_count(f: h5py.File, n: int) -> None:
@@ -154,8 +135,7 @@ class ResultsWriter:
         """A new partial file with room for `passages` passages, none of them complete."""
         final_path = Path(final_path)
         part = partial_path(final_path)
-        scratch = _scratch_path(part)
-        try:
+        with atomic_output(part, durable=True) as scratch:
             with h5py.File(scratch, "w") as f:
                 f.attrs["format"] = FORMAT
                 for key, value in attrs.items():
@@ -191,11 +171,6 @@ class ResultsWriter:
                     _variable(f, name, ("passage",), (K,), units)
                 _variable(f, "passage_complete", ("passage",), (K,), "", dtype="i1",
                           long_name="1 once the passage is completely written")
-            _fsync(scratch)
-            os.replace(scratch, part)
-        finally:
-            if scratch.exists():
-                scratch.unlink()
         return cls(final_path, 0)
 
     @classmethod
@@ -258,9 +233,9 @@ class ResultsWriter:
                     raise RuntimeError(f"{name}: shape {value.shape} differs from the file's {f[name].shape[1:]}")
                 f[name][k] = value
             f.flush()
-            _fsync(self.part)
+            fsync(self.part)
             f["passage_complete"][k] = 1
-        _fsync(self.part)
+        fsync(self.part)
         self.complete_passages = k + 1
 
     def finish(self, passages_requested: int) -> Path:

@@ -6,8 +6,6 @@ unknown keys rejected; see configs/contact_paper.yaml for the paper's case (Eq. 
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal, Optional
@@ -16,6 +14,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from ..atomic import atomic_output
 from ..errors import InputError, from_validation_error
 from .grid import ContactGrid, Creepage, Material
 from .rolling import RollingStep, TransientRolling, quadratic_gap
@@ -177,10 +176,7 @@ def write_case_arrays(result: CaseResult, path: Path, case_path: Path, command_l
 
     from .. import __version__
 
-    path = Path(path)
-    handle, tmp = tempfile.mkstemp(dir=path.resolve().parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(handle)
-    try:
+    with atomic_output(path) as tmp:
         with h5py.File(tmp, "w") as f:
             f.attrs["corrugate_version"] = __version__
             f.attrs["solver"] = result.solver
@@ -205,11 +201,3 @@ def write_case_arrays(result: CaseResult, path: Path, case_path: Path, command_l
                 ds.attrs["units"] = units
                 for axis, dim in enumerate(dims):
                     ds.dims[axis].attach_scale(f[dim])
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
