@@ -27,6 +27,7 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/contact.py
 	$(BIN)/python benchmarks/dynamics.py
+	$(BIN)/python benchmarks/passage.py
 
 clean:
 	rm -rf $(VENV) runs/*.h5 runs/paper

@@ -269,7 +269,9 @@ class Results:
     def __init__(self, path: str | Path):
         self.path = Path(path)
         try:
-            f = h5py.File(self.path, "r")
+            # without HDF5's file lock: a run may be writing the file right now. That is safe to read:
+            # a write changes only the chunks of a passage whose marker is not yet set (module docstring)
+            f = h5py.File(self.path, "r", locking=False)
         except OSError as error:
             raise InputError(str(path), f"not a readable HDF5 file ({error})") from None
         with f:

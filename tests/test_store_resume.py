@@ -266,3 +266,30 @@ def test_resume_asking_for_fewer_passages_keeps_every_passage_written(tmp_path):
 def _read_all(path: Path) -> dict:
     with h5py.File(path, "r") as f:
         return {name: d[...] for name, d in f.items() if isinstance(d, h5py.Dataset)}
+
+
+HOLD_OPEN_FOR_WRITING = """\
+import sys, time
+import h5py
+with h5py.File(sys.argv[1], "r+"):
+    print("open", flush=True)
+    time.sleep(30)
+"""
+
+
+def test_results_read_while_a_run_holds_the_file_open_for_writing(tmp_path):
+    """corrugate info / plot on a running run: the writer holds HDF5's exclusive lock while it
+    writes a passage; the reader must still see the complete passages."""
+    writer, passage = _tiny_writer(tmp_path / "r.h5", passages=3)
+    writer.append(0, *passage(0))
+    holder = subprocess.Popen([sys.executable, "-c", HOLD_OPEN_FOR_WRITING, str(writer.part)],
+                              stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "open"
+        from corrugate import open_results
+
+        r = open_results(writer.part)
+        assert r.complete_passages == 1 and r["surface_depth_m"].shape[0] == 1
+    finally:
+        holder.kill()
+        holder.wait()
