@@ -4,6 +4,7 @@ name stays as it was until the new one is complete."""
 
 from __future__ import annotations
 
+import glob
 import os
 import tempfile
 from contextlib import contextmanager
@@ -18,7 +19,7 @@ def atomic_output(path: str | Path, durable: bool = False) -> Iterator[Path]:
     durable=True also fsyncs the file before the move, so that the new name never points at data
     still in the page cache (a power cut, not only a killed process)."""
     path = Path(path)
-    handle, tmp = tempfile.mkstemp(dir=path.resolve().parent, prefix=f".{path.name}.", suffix=f".tmp{path.suffix}")
+    handle, tmp = tempfile.mkstemp(dir=path.resolve().parent, prefix=_prefix(path), suffix=_suffix(path))
     os.close(handle)
     try:
         yield Path(tmp)
@@ -31,6 +32,21 @@ def atomic_output(path: str | Path, durable: bool = False) -> Iterator[Path]:
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)
+
+
+def remove_leftovers(path: str | Path) -> None:
+    """Delete the temporary files that `atomic_output(path)` left behind when its process was killed."""
+    path = Path(path)
+    for leftover in path.resolve().parent.glob(glob.escape(_prefix(path)) + "*" + glob.escape(_suffix(path))):
+        leftover.unlink(missing_ok=True)
+
+
+def _prefix(path: Path) -> str:
+    return f".{path.name}."
+
+
+def _suffix(path: Path) -> str:
+    return f".tmp{path.suffix}"
 
 
 def fsync(path: str | Path) -> None:

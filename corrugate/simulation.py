@@ -232,9 +232,8 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
         writer, first, surface = ResultsWriter.resume(output, digest, passages=K, resumption=resumption)
         fresh = False
     else:
-        for p in (output, part):
-            if p.exists():
-                p.unlink()
+        if part.exists():
+            part.unlink()  # an earlier run's unfinished file; a finished NAME.h5 stays until this run replaces it
         probe_f, _ = delta_load_spectrum(np.zeros(prepared.n_steps), 1.0)
         attrs = {
             "corrugate_version": __version__,

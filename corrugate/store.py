@@ -31,8 +31,10 @@ flushed and fsync'ed, then its `passage_complete` marker (one byte) is set and f
 counts only once its marker is 1, and a process killed at any moment leaves the passages before it
 intact. What changes the file's structure (growing it on `--resume` with more passages, recording a
 resumption, marking the run complete) is done on a copy that then replaces the file (os.replace,
-atomic): the finished file appears under `NAME.h5` only complete, and the partial file is removed after
-it. `--resume` opens the partial file (or a finished one, to add passages), continues after the last
+atomic): the finished file appears under `NAME.h5` only complete (an older `NAME.h5` stays until then,
+also with --overwrite), and the partial file is removed after it. That copy needs as much free disk
+space again as the file, once per resume and once at the end; a copy killed midway leaves a hidden
+temporary file, which the next run or resume of that output removes. `--resume` opens the partial file (or a finished one, to add passages), continues after the last
 complete passage and overwrites whatever an interrupted write left in the rows after it.
 """
 
@@ -45,7 +47,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from .atomic import atomic_output, fsync
+from .atomic import atomic_output, fsync, remove_leftovers
 from .errors import InputError
 
 FORMAT = "corrugate-results-1"
@@ -105,6 +107,12 @@ def _replace_with_edited_copy(source: Path, target: Path, edit) -> None:
             edit(f)
 
 
+def _remove_leftovers(final_path: Path) -> None:
+    """The copies of a resume or finish that was killed before it could move them into place."""
+    remove_leftovers(final_path)
+    remove_leftovers(partial_path(final_path))
+
+
 def _set_passage_count(f: h5py.File, n: int) -> None:
     """Grow (new chunks allocated at once) or shrink every per-passage array to n passages."""
     old = f["passage"].shape[0]
@@ -135,6 +143,7 @@ class ResultsWriter:
         """A new partial file with room for `passages` passages, none of them complete."""
         final_path = Path(final_path)
         part = partial_path(final_path)
+        _remove_leftovers(final_path)
         with atomic_output(part, durable=True) as scratch:
             with h5py.File(scratch, "w") as f:
                 f.attrs["format"] = FORMAT
@@ -202,10 +211,15 @@ class ResultsWriter:
                 f"(scenario hash {scenario_sha256[:12]} vs {stored[:12]}); use another output name",
             )
         rows = max(int(passages), n_complete)
+        _remove_leftovers(final_path)
 
         def reopen(f: h5py.File) -> None:
             _set_passage_count(f, rows)
-            f["passage_complete"][n_complete:] = 0  # rows after the complete ones are rewritten
+            # the rows after the complete passages, zeroed: this clears what an interrupted write left
+            # and allocates their chunks now also in a file made without early allocation (before
+            # corrugate wrote files that way), so that appending changes no metadata there either
+            for name in _passage_variables(f):
+                f[name][n_complete:rows] = 0
             history = json.loads(f.attrs.get("resumed", "[]"))
             f.attrs["resumed"] = json.dumps(history + [dict(resumption, after_passages=n_complete)])
             f.attrs["passages_requested"] = int(passages)

@@ -42,6 +42,18 @@ def test_peaks_come_strongest_first_and_between_bins():
     np.testing.assert_allclose(peaks, [271.27, 118.67], rtol=5e-3)
 
 
+def test_a_spectrum_falling_at_the_band_edge_has_no_peak_there():
+    """A spectrum still falling at min_frequency_Hz (the tail of a large low-frequency content) with
+    one real bump at 120 Hz: the bump is the only peak, to within half a 1 Hz bin (the parabola's
+    vertex of a local maximum lies within half a bin of it), and nothing is reported at the band
+    edge or below it (a masked band once made the first in-band bin a peak, refined to 70 Hz)."""
+    f = np.arange(0.0, 500.0, 1.0)
+    a = 100.0 * np.exp(-f / 40.0) + 5.0 * np.exp(-(((f - 120.0) / 8.0) ** 2))
+    peaks = spectrum_peaks(f, a, 3, min_frequency_Hz=30.0)
+    assert len(peaks) == 1 and abs(peaks[0] - 120.0) <= 1.0, peaks
+    assert spectrum_peaks(f, 100.0 * np.exp(-f / 40.0), 3, min_frequency_Hz=30.0) == []
+
+
 def test_scratch_is_a_half_sine_30_mm_long_and_10_um_deep():
     """The scratch of Sec. 3.3: depth 1e-5 m at its centre, zero outside its 30 mm (exact)."""
     x = np.linspace(0.9, 1.1, 2001)  # 0.1 mm spacing

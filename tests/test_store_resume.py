@@ -293,3 +293,58 @@ def test_results_read_while_a_run_holds_the_file_open_for_writing(tmp_path):
     finally:
         holder.kill()
         holder.wait()
+
+
+def test_resuming_a_file_without_early_allocation_gives_it_the_same_crash_safety(tmp_path, monkeypatch):
+    """Files of earlier corrugate versions allocate a chunk when it is first written. Resumed, they
+    are given all chunks on the copy, so that appending a passage again changes only its chunks."""
+    from corrugate import store
+
+    final = tmp_path / "old.h5"
+    with monkeypatch.context() as m:
+        m.setattr(store, "_early_allocation", lambda: h5py.h5p.create(h5py.h5p.DATASET_CREATE))
+        writer, passage = _tiny_writer(final, passages=1)
+    writer.append(0, *passage(0))
+    writer.finish(1)
+    writer, first, _ = store.ResultsWriter.resume(final, "abc", passages=3, resumption={"command_line": "test"})
+    assert first == 1
+    with h5py.File(writer.part, "r") as f:
+        assert f["surface_depth_m"].id.get_num_chunks() == 3, "every passage's chunk exists after the resume"
+    before = np.frombuffer(writer.part.read_bytes(), np.uint8)
+    writer.append(1, *passage(1))
+    after = np.frombuffer(writer.part.read_bytes(), np.uint8)
+    assert before.size == after.size
+    inside = np.zeros(after.size, bool)
+    with h5py.File(writer.part, "r") as f:
+        for name in store._passage_variables(f):
+            info = f[name].id.get_chunk_info_by_coord((1,) + (0,) * (f[name].ndim - 1))
+            inside[info.byte_offset:info.byte_offset + info.size] = True
+    assert inside[np.flatnonzero(before != after)].all()
+
+
+def test_overwrite_keeps_the_finished_file_until_the_new_run_replaces_it(tmp_path):
+    from corrugate import load_scenario, open_results
+    from corrugate.simulation import run
+
+    path = tmp_path / "tiny.yaml"
+    path.write_text(SCENARIO.format(passages=1))
+    out = tmp_path / "run.h5"
+    run(load_scenario(path), out, progress=None)
+    old = out.read_bytes()
+    path.write_text(SCENARIO.format(passages=2).replace("scale: 300", "scale: 600"))
+    partial = run(load_scenario(path), out, overwrite=True, stop_after=1)  # stops, like a killed run
+    assert partial.name == "run.h5.partial" and out.read_bytes() == old
+    run(load_scenario(path), out, resume=True)
+    assert open_results(out).complete_passages == 2 and not partial.exists()
+    assert float(open_results(out).attrs["wear_scale"]) == 600
+
+
+def test_copies_left_by_a_killed_resume_or_finish_are_removed(tmp_path):
+    final = tmp_path / "r.h5"
+    leftovers = [tmp_path / ".r.h5.x1y2.tmp.h5", tmp_path / ".r.h5.partial.ab12.tmp.partial"]
+    unrelated = [tmp_path / ".r.h5.notes", tmp_path / "r.h5.tmp.h5"]
+    for p in leftovers + unrelated:
+        p.write_bytes(b"x")
+    _tiny_writer(final, passages=1)
+    assert not any(p.exists() for p in leftovers)
+    assert all(p.exists() for p in unrelated), "only the temporary files of atomic_output are removed"

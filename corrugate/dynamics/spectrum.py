@@ -40,11 +40,12 @@ def spectrum_peaks(
     """Frequencies of the n highest local maxima in [min, max] Hz, strongest first.
 
     A peak must stand out from its surroundings by `min_prominence_ratio` times the largest
-    amplitude in the band (scipy's prominence), and maxima closer than `min_separation_Hz` to a
-    higher one are dropped: the ripple and side lobes of a truncated, zero-padded record are not
-    peaks.
+    amplitude in the band (scipy's prominence, measured on the whole spectrum, so that a spectrum
+    still falling at the band's lower edge has no peak there), and maxima closer than
+    `min_separation_Hz` to a higher one are dropped: the ripple and side lobes of a truncated,
+    zero-padded record are not peaks.
     Each peak frequency is refined by the vertex of the parabola through the peak bin and its two
-    neighbours (a fraction of a bin).
+    neighbours (a fraction of a bin; at most half a bin, as for any local maximum).
     """
     f = np.asarray(frequency_Hz, dtype=float)
     a = np.asarray(amplitude, dtype=float)
@@ -55,15 +56,16 @@ def spectrum_peaks(
         return []
     df = f[1] - f[0]
     index, _ = find_peaks(
-        np.where(band, a, 0.0),
+        a,
         distance=max(1, int(round(min_separation_Hz / df))),
         prominence=min_prominence_ratio * a[band].max(),
     )
+    index = index[band[index]]
     index = index[np.argsort(a[index])[::-1]][:n]
     peaks = []
     for i in index:
         left, centre, right = a[i - 1], a[i], a[i + 1]
         curvature = left - 2.0 * centre + right
         shift = 0.5 * (left - right) / curvature if curvature != 0 else 0.0
-        peaks.append(float(f[i] + shift * df))
+        peaks.append(float(f[i] + np.clip(shift, -0.5, 0.5) * df))
     return peaks
