@@ -13,8 +13,7 @@ active set cycles, the solver falls back to Polonsky and Keer's bound-constraine
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import cho_factor, cho_solve
-from scipy.linalg.lapack import dpotrs
+from scipy.linalg.lapack import dpotrf, dpotrs
 
 from .cache import ContactSetCache
 from .grid import ContactGrid
@@ -24,16 +23,33 @@ MAX_ACTIVE_SET_ITERATIONS = 60
 
 
 class _ContactSetFactor:
-    """What one trial contact set needs: its elements, the Cholesky factor of A_CC, A_CC^-1 1, and the
-    coefficients from the set to the elements outside it (for the gap check)."""
+    """What one trial contact set needs: its elements, the Cholesky factor of A_CC and A_CC^-1 1."""
 
     def __init__(self, A: np.ndarray, active: np.ndarray):
         self.inside = np.flatnonzero(active)
         self.outside = np.flatnonzero(~active)
-        self.factor = cho_factor(A[np.ix_(self.inside, self.inside)], lower=True, check_finite=False)
-        self.ones_solution = cho_solve(self.factor, np.ones(self.inside.size), check_finite=False)
+        factor, info = dpotrf(A[np.ix_(self.inside, self.inside)], lower=1, clean=0)
+        if info != 0:
+            raise np.linalg.LinAlgError(f"influence matrix of the contact set not positive definite (dpotrf {info})")
+        self.factor = factor
+        self.ones_solution = dpotrs(factor, np.ones(self.inside.size), lower=1)[0]
         self.ones_sum = float(self.ones_solution.sum())
-        self.outside_from_inside = A[np.ix_(self.outside, self.inside)]
+        self._uses = 0
+        self._outside_from_inside: np.ndarray | None = None
+
+    def outside_displacement(self, A: np.ndarray, p_inside: np.ndarray) -> np.ndarray:
+        """A[outside, inside] @ p_inside, the displacement outside the set (for the gap check). The
+        block is kept from a set's second use on: rolling on a smooth rail reuses most sets, while on
+        a rough rail most are met once, where gathering the block costs more than one product with
+        the whole matrix."""
+        self._uses += 1
+        if self._outside_from_inside is None and self._uses > 1:
+            self._outside_from_inside = A[np.ix_(self.outside, self.inside)]
+        if self._outside_from_inside is not None:
+            return self._outside_from_inside @ p_inside
+        p = np.zeros(A.shape[0])
+        p[self.inside] = p_inside
+        return (A @ p)[self.outside]
 
 
 class ActiveSetNormalSolver:
@@ -58,13 +74,13 @@ class ActiveSetNormalSolver:
             if not active.any():
                 active[np.argmin(h)] = True
             f = self._factor_for(active)
-            y_h = dpotrs(f.factor[0], h[f.inside], lower=1)[0]  # cho_solve without its wrapper cost
+            y_h = dpotrs(f.factor, h[f.inside], lower=1)[0]  # LAPACK directly: scipy's wrappers cost more here
             approach = (normal_force / self.area + y_h.sum()) / f.ones_sum
             p_inside = approach * f.ones_solution - y_h
             if (p_inside < 0.0).any():
                 active[f.inside[p_inside < 0.0]] = False
                 continue
-            deformed_gap = h[f.outside] + f.outside_from_inside @ p_inside - approach
+            deformed_gap = h[f.outside] + f.outside_displacement(self.A, p_inside) - approach
             penetrating = deformed_gap < -self.gap_tolerance
             if penetrating.any():
                 active[f.outside[penetrating]] = True
