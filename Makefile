@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv demo test bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures
+.PHONY: venv demo test bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -30,7 +30,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/passage.py
 
 clean:
-	rm -rf $(VENV) runs/*.h5 runs/paper
+	rm -rf $(VENV) runs/*.h5 runs/paper runs/checks
 
 # --- the paper (issue 5, REPRODUCTION.md): data targets (runs/paper/*.h5) are real files, so that a
 # figure target never recomputes a run; `make -j2 paper` runs two scenarios at a time.
@@ -97,6 +97,16 @@ sec4.1: $(SEC41)
 sec4.2: $(SEC42)
 sec4.3: $(SEC43)
 paper: paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 $(PAPER)/numbers.json
+
+# REPRODUCTION.md's check of the wear scale (conclusion 2b): the same roughness run at S = 200 and S = 20
+CHECKS := runs/checks
+$(CHECKS):
+	mkdir -p $@
+$(CHECKS)/%.h5: configs/checks/%.yaml | $(BIN)/corrugate $(CHECKS)
+	$(BIN)/corrugate run $< -o $@ --overwrite --no-progress
+check-wear-scale: $(CHECKS)/roughness_wear_scale_200.h5 $(CHECKS)/roughness_wear_scale_20.h5
+	$(BIN)/python -m corrugate.reproduction --wear-scale-check $^ -o $(CHECKS)/wear_scale.json
+	@echo "wrote $(CHECKS)/wear_scale.json"
 
 # the figures REPRODUCTION.md embeds (runs/ is not in git)
 docs-figures: paper

@@ -1,6 +1,7 @@
 """The measured numbers of the paper reproduction (REPRODUCTION.md), computed from the results files.
 
     python -m corrugate.reproduction runs/paper -o runs/paper/numbers.json
+    python -m corrugate.reproduction --wear-scale-check runs/checks/roughness_wear_scale_*.h5
 
 Each case of Jin, Wen, Wang et al. (2005) gets the quantities the paper states for it: spectral peaks
 (Fig. 5), the dominant wear wavelength (Sec. 3.4, Eqs. 18-19), the peak-to-trough depth and its rate
@@ -110,14 +111,14 @@ def model_track_frequencies_Hz(r) -> list[float]:
     return natural_frequencies_Hz(params, 2, float(r["speed_m_per_s"][0]))
 
 
-def roughness(r) -> dict:
+def roughness(r, passages=(1, 10, 30, 50)) -> dict:
     """Sec. 4.2: the levelling (peak to trough and RMS of the centre-line undulation), the spectrum of
-    Delta P by band and at the track frequencies (the paper's and the model's own), and the wavelengths
-    of the wear pattern."""
+    Delta P by band and at the track frequencies (the paper's and the model's own) after `passages`,
+    and the wavelengths of the wear pattern."""
     nx, dx = _nx_dx(r)
     model_frequencies = model_track_frequencies_Hz(r)
     sl = interior_slice(r.x_m.size, nx)
-    picks = _pick(r, [1, 10, 30, 50])
+    picks = _pick(r, passages)
 
     def rms(surface):
         return float(np.sqrt(np.mean(undulation(centre_line(surface)[sl]) ** 2)))
@@ -203,6 +204,22 @@ def sleeper(r) -> dict:
     return out
 
 
+WEAR_SCALE_CHECK_REAL_PASSAGES = (200, 2000, 6000, 10000)
+
+
+def wear_scale_check(paths) -> dict:
+    """The same roughness run at different wear scales S (configs/checks/, `make check-wear-scale`):
+    the Sec. 4.2 numbers after the same numbers of real passages S k, by S. If one simulated passage
+    may stand for S real ones, they agree."""
+    out = {}
+    for path in paths:
+        r = open_results(path)
+        scale = float(r.attrs["wear_scale"])
+        passages = [int(round(n / scale)) for n in WEAR_SCALE_CHECK_REAL_PASSAGES if n % scale == 0]
+        out[f"S={scale:g}"] = {"real_passages_per_simulated": scale, **roughness(r, passages)}
+    return out
+
+
 def collect(folder) -> dict:
     """Every number, by scenario name, for the files of `folder` that exist."""
     folder = Path(folder)
@@ -234,10 +251,18 @@ def main(argv=None) -> int:
     import argparse
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("folder", help="folder with the paper's results files (runs/paper)")
+    parser.add_argument("folder", nargs="?", help="folder with the paper's results files (runs/paper)")
     parser.add_argument("-o", "--output", help="JSON file (default: stdout)")
+    parser.add_argument("--wear-scale-check", nargs="+", metavar="FILE",
+                        help="instead: the same roughness run at several wear scales (make check-wear-scale)")
     args = parser.parse_args(argv)
-    text = json.dumps(collect(args.folder), indent=1)
+    if args.wear_scale_check:
+        numbers = wear_scale_check(args.wear_scale_check)
+    elif args.folder:
+        numbers = collect(args.folder)
+    else:
+        parser.error("give the folder of the paper's results files, or --wear-scale-check FILE ...")
+    text = json.dumps(numbers, indent=1)
     if args.output:
         with atomic_output(args.output) as tmp:
             tmp.write_text(text + "\n")
