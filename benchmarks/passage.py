@@ -1,13 +1,16 @@
 """Time one wheel passage over 2 m of rail in the paper's case (Sec. 4.1: wheel 1, 22.222 m/s, Table 1
 track, 81.92 mm initial corrugation, 21 x 21 contact grid of 0.8 mm) with the `fast` contact solver.
 
-Run:  .venv/bin/python benchmarks/passage.py
+Run:  .venv/bin/python benchmarks/passage.py [--roughness]
 The last line is `s_per_passage=<x> steps=<n>` (target: at most 3 s here). The lines before it split the
 time into the dynamics (measured in the same run) and the contact solves, and give their ratio.
+With --roughness the rail carries the Sec. 4.2 roughness instead (Eq. 21, R0 = 1, 0.005 mm, the
+jin2005_fig5 track): the contact set then changes at almost every step, the normal solver's worst case.
 """
 
 from __future__ import annotations
 
+import sys
 import time
 
 import numpy as np
@@ -17,12 +20,15 @@ from corrugate.passage import passage_loads, run_passage
 from corrugate.simulation import prepare
 
 
-def main() -> None:
+def main(roughness: bool) -> None:
+    irregularity = ({"kind": "roughness", "peak_to_valley_m": 0.005e-3, "seed": 1} if roughness
+                    else {"kind": "periodic", "wavelength_m": 0.08192})
     scenario = scenario_from_dict({
         "name": "benchmark",
         "rail": {"analysed_length_m": 2.0, "run_in_length_m": 1.0},
         "contact": {"solver": "fast"},
-        "irregularities": [{"kind": "periodic", "wavelength_m": 0.08192}],
+        "dynamics": {"parameter_set": "jin2005_fig5" if roughness else "jin2005"},
+        "irregularities": [irregularity],
     })
     prepared = prepare(scenario)
     setup, surface, speed = prepared.setup, prepared.initial_surface, prepared.speeds[0]
@@ -43,4 +49,4 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    main("--roughness" in sys.argv[1:])

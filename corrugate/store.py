@@ -32,10 +32,11 @@ counts only once its marker is 1, and a process killed at any moment leaves the 
 intact. What changes the file's structure (growing it on `--resume` with more passages, recording a
 resumption, marking the run complete) is done on a copy that then replaces the file (os.replace,
 atomic): the finished file appears under `NAME.h5` only complete (an older `NAME.h5` stays until then,
-also with --overwrite), and the partial file is removed after it. That copy needs as much free disk
+with --overwrite and when --resume adds passages to it), and the partial file is removed after it. That copy needs as much free disk
 space again as the file, once per resume and once at the end; a copy killed midway leaves a hidden
-temporary file, which the next run or resume of that output removes. `--resume` opens the partial file (or a finished one, to add passages), continues after the last
-complete passage and overwrites whatever an interrupted write left in the rows after it.
+temporary file, which the next run or resume of that output removes. `--resume` opens the partial
+file (or a finished one, to add passages), continues after the last complete passage and overwrites
+whatever an interrupted write left in the rows after it.
 """
 
 from __future__ import annotations
@@ -225,9 +226,7 @@ class ResultsWriter:
             f.attrs["passages_requested"] = int(passages)
             f.attrs["run_complete"] = 0
 
-        _replace_with_edited_copy(source, part, reopen)
-        if source == final_path:
-            final_path.unlink()  # its passages now live in the partial file
+        _replace_with_edited_copy(source, part, reopen)  # a finished NAME.h5 stays until finish() replaces it
         with h5py.File(part, "r") as f:
             surface = np.array(f["surface_depth_m"][n_complete - 1] if n_complete
                                else f["initial_surface_depth_m"][...])

@@ -112,11 +112,16 @@ def test_sec4_2_roughness_levels_out(tmp_path, name):
     rms = [np.sqrt(np.mean(undulation(centre_line(s)[sl]) ** 2))
            for s in [r.initial_surface_depth_m, *r["surface_depth_m"]]]
     assert np.all(np.diff(rms) < 0), rms
-    # REPRODUCTION.md reads Delta P at the model's own track frequencies: those of the parameters stored in
-    # the file must be those of the scenario's parameter set (to 1e-9: the same linear analysis, rebuilt
-    # from the file's JSON; any lost or altered parameter would move them)
+    # REPRODUCTION.md reads Delta P at the model's own track frequencies, rebuilt from the parameters the
+    # file stores. Against the paper's Fig. 5 (118.67, 271.27 Hz): the lower within 5 % for both sets, the
+    # upper within 5 % only with jin2005_fig5 (docs/dynamics.md: 119.2 / 282.3 Hz; jin2005 122.1 / 378.8 Hz)
+    lower, upper = model_track_frequencies_Hz(r)
+    assert abs(lower / 118.67 - 1) < 0.05, lower
+    assert (abs(upper / 271.27 - 1) < 0.05) == (name == "sec4_2_roughness"), upper
+    # and they are those of the scenario's parameter set (to 1e-9: any parameter lost or altered in the
+    # file's JSON would move them)
     parameter_set = load_scenario(PAPER / f"{name}.yaml").dynamics.parameter_set
-    np.testing.assert_allclose(model_track_frequencies_Hz(r),
+    np.testing.assert_allclose([lower, upper],
                                natural_frequencies_Hz(load_parameter_set(parameter_set), 2, r["speed_m_per_s"][0]),
                                rtol=1e-9)
 

@@ -252,8 +252,9 @@ def test_resume_asking_for_fewer_passages_keeps_every_passage_written(tmp_path):
         writer.append(k, *passage(k))
     assert writer.finish(3) == final and not writer.part.exists()
     before = _read_all(final)
+    final_bytes = final.read_bytes()
     writer, first, surface = ResultsWriter.resume(final, "abc", passages=2, resumption={"command_line": "test"})
-    assert first == 3 and not final.exists()
+    assert first == 3 and final.read_bytes() == final_bytes, "the finished file stays until the resumed run ends"
     np.testing.assert_array_equal(surface, before["surface_depth_m"][2])
     assert writer.finish(2) == final
     after = _read_all(final)
