@@ -1,7 +1,7 @@
 # Is the wear scale a cause of REPRODUCTION.md's conclusion 2b? The sec4_2_roughness case (Eq. 21, R0 = 1,
 # 0.005 mm, jin2005_fig5, 22.222 m/s) over 1.2 m, for 10 000 real passages: 500 passages at wear scale 20.
 # roughness_wear_scale_200 and _20 give the same numbers after the same real passages if one simulated
-# passage may stand for S real ones. make check-wear-scale (about 35 min on 2 cores: the S = 20 run).
+# passage may stand for S real ones. make -j2 check-wear-scale (30 min on 2 cores: the S = 20 run).
 name: roughness_wear_scale_20
 passages: 500
 rail: {analysed_length_m: 1.2, ends_seen_by_dynamics: held}
