@@ -4,7 +4,8 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv demo test bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale
+.PHONY: venv demo test bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale \
+	boundary-readings boundary-data dipped-weld
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -30,7 +31,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/passage.py
 
 clean:
-	rm -rf $(VENV) runs/*.h5 runs/paper runs/checks
+	rm -rf $(VENV) runs/*.h5 runs/paper runs/checks runs/boundary
 
 # --- the paper (issue 5, REPRODUCTION.md): data targets (runs/paper/*.h5) are real files, so that a
 # figure target never recomputes a run; `make -j2 paper` runs two scenarios at a time.
@@ -107,6 +108,37 @@ $(CHECKS)/%.h5: configs/checks/%.yaml | $(BIN)/corrugate $(CHECKS)
 check-wear-scale: $(CHECKS)/roughness_wear_scale_200.h5 $(CHECKS)/roughness_wear_scale_20.h5
 	$(BIN)/python -m corrugate.reproduction --wear-scale-check $^ -o $(CHECKS)/wear_scale.json
 	@echo "wrote $(CHECKS)/wear_scale.json"
+
+# REPRODUCTION.md's conclusion 2 and Figs. 9, 11, 14-15 with both readings of the rail outside the
+# analysed area (issue 8): continued = the configs/paper runs, unworn = configs/boundary/. Sec. 4.2 at the
+# paper's 2 m with 50 passages, Sec. 4.1 at 0.6 m with 100; about 60 min of CPU in all (make -j2: ~35 min
+# on 2 free cores).
+BOUNDARY := runs/boundary
+BOUNDARY_CASES := sec4_2_roughness $(foreach w,$(P41),sec4_1_periodic_$(w))
+$(BOUNDARY):
+	mkdir -p $@
+$(BOUNDARY)/%.h5: configs/boundary/%.yaml | $(BIN)/corrugate $(BOUNDARY)
+	$(BIN)/corrugate run $< -o $@ --overwrite --no-progress
+boundary-data: $(addprefix $(PAPER)/,$(addsuffix .h5,$(BOUNDARY_CASES))) \
+	$(addprefix $(BOUNDARY)/,$(addsuffix _unworn.h5,$(BOUNDARY_CASES)))
+$(BOUNDARY)/numbers.json: boundary-data
+	$(BIN)/python -m corrugate.boundary_readings $(PAPER) $(BOUNDARY) -o $@
+$(BOUNDARY)/figures/initiation_sec4_2_continued.png: $(PAPER)/sec4_2_roughness.h5 | $(BOUNDARY)
+	mkdir -p $(@D)
+	$(PLOT) $< initiation -o $@ --passages 1,10,30,50
+$(BOUNDARY)/figures/initiation_sec4_2_unworn.png: $(BOUNDARY)/sec4_2_roughness_unworn.h5 | $(BOUNDARY)
+	mkdir -p $(@D)
+	$(PLOT) $< initiation -o $@ --passages 1,10,30,50
+boundary-readings: $(BOUNDARY)/numbers.json $(BOUNDARY)/figures/initiation_sec4_2_continued.png \
+	$(BOUNDARY)/figures/initiation_sec4_2_unworn.png
+	@echo "wrote $(BOUNDARY)/numbers.json and $(BOUNDARY)/figures/"
+
+# the README's dipped-weld example (configs/dipped_weld.yaml): run, info, the initiation figure
+dipped-weld: $(STAMP)
+	mkdir -p runs
+	$(BIN)/corrugate run configs/dipped_weld.yaml -o runs/dipped_weld.h5 --overwrite --no-progress
+	$(BIN)/corrugate info runs/dipped_weld.h5
+	$(PLOT) runs/dipped_weld.h5 initiation -o runs/dipped_weld_initiation.png
 
 # the figures REPRODUCTION.md embeds (runs/ is not in git)
 docs-figures: paper

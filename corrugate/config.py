@@ -48,6 +48,11 @@ FIG17_COUNTS = [1, 3, 6, 9, 12, 9, 6, 3, 1]
 
 PositiveFloat = Annotated[float, Field(gt=0)]
 
+#: rail.ends_seen_by_dynamics: the names before issue 8, still read (files, scenarios) as these.
+ENDS_OLD_NAMES = {"held": "continued", "smooth": "unworn"}
+#: Running directions of a scenario (`direction`), see corrugate.direction.
+DIRECTIONS = ("forward", "backward", "alternating")
+
 
 class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", validate_default=True)
@@ -125,13 +130,19 @@ class Rail(_Model):
     wheel: Literal[1, 2] = 1
     analysed_length_m: PositiveFloat = 2.0
     run_in_length_m: Annotated[float, Field(ge=0)] = 1.0
-    ends_seen_by_dynamics: Literal["smooth", "held"] = Field(
-        "held",
-        description="held (default): off the interior (run-in and the nx - 1 end cells the contact grid "
-        "wears less) the dynamics see the depth of the nearest interior cell; smooth: they see a smooth rail "
-        "off the analysed length, so the constant wear of earlier passages is a step at its start that grows "
-        "with every passage and rings the track (measured: a 120 mm corrugation grew from 2.0 to 2.8 um "
-        "in 21 passages instead of falling)")
+    ends_seen_by_dynamics: Literal["continued", "unworn", "held", "smooth"] = Field(
+        "continued",
+        description="what the rail outside the analysed area is like for the dynamics. continued (default; "
+        "old name held): like its nearest interior cell (off the interior: run-in and the nx - 1 end cells "
+        "the contact grid wears less), so the constant wear is no step; unworn (old name smooth): a smooth "
+        "rail that no wheel has worn, so the constant wear of earlier passages is a step at the start of "
+        "the analysed rail that grows with every passage and rings the track (measured: a 120 mm "
+        "corrugation grew from 2.0 to 2.8 um in 21 passages instead of falling)")
+
+    @field_validator("ends_seen_by_dynamics")
+    @classmethod
+    def _physical_name(cls, value: str) -> str:
+        return ENDS_OLD_NAMES.get(value, value)
 
 
 class Contact(_Model):
@@ -285,8 +296,28 @@ class SleeperFlexibility(_Model):
         return self
 
 
+class Dip(_Model):
+    """A dipped weld or joint across the whole width: depth_m (1 - cos(2 pi (x - start_m)/length_m))/2 on
+    start_m <= x <= start_m + length_m (a negative depth_m is a hump, e.g. a weld cap)."""
+
+    kind: Literal["dip"]
+    start_m: Annotated[float, Field(ge=0)]
+    length_m: PositiveFloat
+    depth_m: float
+
+
+class Step(_Model):
+    """A step across the whole width: the rail lower by depth_m after start_m, reached linearly over
+    ramp_m (a joint, a transition, the edge of a ground or renewed section; negative: a step up)."""
+
+    kind: Literal["step"]
+    start_m: Annotated[float, Field(ge=0)]
+    ramp_m: PositiveFloat
+    depth_m: float
+
+
 Irregularity = Annotated[
-    Union[Periodic, Roughness, Scratch, Measured, SleeperFlexibility], Field(discriminator="kind")
+    Union[Periodic, Roughness, Scratch, Measured, SleeperFlexibility, Dip, Step], Field(discriminator="kind")
 ]
 
 
@@ -296,6 +327,10 @@ class Scenario(_Model):
     name: Optional[str] = None
     description: str = ""
     passages: Annotated[int, Field(gt=0)] = 1
+    direction: Literal[DIRECTIONS] = Field(
+        "forward", description="forward: every passage rolls in +x; backward: in -x over the same rail (the "
+        "wear of a defect appears at lower x); alternating: forward, backward, forward, ... (traffic in both "
+        "directions); stored per passage")
     speed: Speed = Speed()
     rail: Rail = Rail()
     contact: Contact = Contact()
@@ -337,6 +372,11 @@ class Scenario(_Model):
         data = self.canonical()
         for key in ("passages", "name", "description"):
             data.pop(key, None)
+        # keys and names added later, at their old meaning, hash as before so that older runs resume
+        if data.get("direction") == "forward":
+            data.pop("direction")
+        old_name = {new: old for old, new in ENDS_OLD_NAMES.items()}
+        data["rail"]["ends_seen_by_dynamics"] = old_name[data["rail"]["ends_seen_by_dynamics"]]
         text = json.dumps(data, sort_keys=True, separators=(",", ":"))
         extra = "".join(self._measured_file_hashes())
         return hashlib.sha256((text + extra).encode()).hexdigest()
@@ -397,6 +437,19 @@ def check_consistency(scenario: Scenario) -> None:
                             f"wavelength v/f = {speed / item.pinned_pinned_frequency_Hz:g} m at "
                             f"{speed:g} m/s is shorter than two elements ({2 * dx:g} m)",
                         )
+        elif isinstance(item, (Dip, Step)):
+            from .defects import extent_m
+
+            end = extent_m(item.model_dump(), scenario.rail.analysed_length_m)[1]
+            if isinstance(item, Dip) and item.length_m < 2 * dx:
+                raise InputError(
+                    f"{where}.length_m", f"{item.length_m:g} m is shorter than two elements ({2 * dx:g} m)"
+                )
+            if end > scenario.rail.analysed_length_m:
+                size = "length_m" if isinstance(item, Dip) else "ramp_m"
+                raise InputError(f"{where}.start_m", f"the {item.kind} ends at start_m + {size} = {end:g} m, "
+                                 f"beyond the analysed rail (rail.analysed_length_m = "
+                                 f"{scenario.rail.analysed_length_m:g} m)")
         elif isinstance(item, Measured):
             path = scenario.resolve(item.file)
             if not path.is_file():

@@ -15,6 +15,7 @@ w30 enters the gap of Eq. (3) with a plus sign. Irregularities add up (they are 
   highest possible peak at the smooth-rail level).
 - scratch (Sec. 3.3): d sin(pi (x - x0)/L) on x0 <= x <= x0 + L, across the whole width.
 - measured: a CSV or NPY profile (see `corrugate.config.Measured`).
+- dip, step: the discrete defects of corrugate.defects, across the whole width.
 - sleeper flexibility FL* (Eqs. 22-24) is not a rail-surface depth: it enters only the wheel-rail
   spring of the dynamics (Eq. 22), so it is returned as a function of x for the dynamics.
 """
@@ -26,6 +27,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from . import defects
 from .errors import InputError
 
 LCG_K = 13
@@ -119,28 +121,43 @@ def measured(path: Path, x: np.ndarray, ny: int, scale: float = 1.0, field: str 
     return scale * np.broadcast_to(along, (ny, x.size)).copy()
 
 
+def across_width(along: np.ndarray, ny: int) -> np.ndarray:
+    """A depth along the rail applied to every row across it, (ny, n)."""
+    return np.broadcast_to(along, (ny, along.size)).copy()
+
+
+def _defect(shape, size: str):
+    """The registry entry of a defect of corrugate.defects: shape(x, start_m, size, depth_m) across the width."""
+    return lambda item, x, y, scenario, field: across_width(
+        shape(x, item.start_m, getattr(item, size), item.depth_m), y.size)
+
+
+#: kind -> the depth (ny, n) [m] of one irregularity entry on the rail grid; one entry per rail-surface
+#: kind (sleeper_flexibility has none: it enters the dynamics only, see track_flexibility)
+SURFACE_KINDS = {
+    "periodic": lambda item, x, y, scenario, field: periodic(
+        x, y, item.wavelength_m, item.width_m, item.amplitude_m, item.start_m, item.lateral_origin),
+    "roughness": lambda item, x, y, scenario, field: roughness(
+        x.size, y.size, item.peak_to_valley_m, item.seed, item.recycle_after),
+    "scratch": lambda item, x, y, scenario, field: scratch(
+        x, y.size, item.length_m, item.depth_m,
+        defects.scratch_start_m(item.start_m, item.length_m, x.size * scenario.contact.element_length_m)),
+    "measured": lambda item, x, y, scenario, field: measured(
+        scenario.resolve(item.file), x, y.size, item.scale, field=f"{field}.file"),
+    "dip": _defect(defects.dip, "length_m"),
+    "step": _defect(defects.step, "ramp_m"),
+}
+
+
 def initial_surface(scenario) -> np.ndarray:
     """The initial rail-surface depth (ny, n) [m] of a scenario: the sum of its rail irregularities."""
-    from .config import Measured, Periodic, Roughness, Scratch
-
-    n = scenario.n_rail_cells
-    ny = scenario.contact.elements_y
-    dx = scenario.contact.element_length_m
-    x = cell_centres(n, dx)
-    y = lateral_centres(ny, scenario.contact.element_width_m)
-    surface = np.zeros((ny, n))
+    x = cell_centres(scenario.n_rail_cells, scenario.contact.element_length_m)
+    y = lateral_centres(scenario.contact.elements_y, scenario.contact.element_width_m)
+    surface = np.zeros((y.size, x.size))
     for i, item in enumerate(scenario.irregularities):
-        if isinstance(item, Periodic):
-            surface += periodic(x, y, item.wavelength_m, item.width_m, item.amplitude_m, item.start_m,
-                                item.lateral_origin)
-        elif isinstance(item, Roughness):
-            surface += roughness(n, ny, item.peak_to_valley_m, item.seed, item.recycle_after)
-        elif isinstance(item, Scratch):
-            start = item.start_m if item.start_m is not None else n * dx / 2.0 - item.length_m / 2.0
-            surface += scratch(x, ny, item.length_m, item.depth_m, start)
-        elif isinstance(item, Measured):
-            surface += measured(scenario.resolve(item.file), x, ny, item.scale,
-                                field=f"irregularities.{i}.file")
+        build = SURFACE_KINDS.get(item.kind)
+        if build is not None:
+            surface += build(item, x, y, scenario, f"irregularities.{i}")
     return surface
 
 

@@ -54,7 +54,7 @@ class PassageSetup:
     lateral_oscillation: Optional[tuple[float, float]] = None   # (amplitude_ratio, frequency_Hz), Eq. (19)
     flexibility: Optional[Callable[[float], Optional[Callable]]] = None  # speed -> FL*(x_dyn) or None
     solve_contact: bool = True
-    ends_seen_by_dynamics: str = "held"     # "held" or "smooth", see dynamics_depth
+    ends_seen_by_dynamics: str = "continued"  # "continued" or "unworn" (old names held, smooth), see dynamics_depth
 
     @property
     def step_m(self) -> float:
@@ -95,15 +95,18 @@ def contact_positions(n_rail: int, nx: int, dx: float) -> np.ndarray:
     return (np.arange(contact_steps(n_rail, nx)) + nx / 2.0) * dx
 
 
-def dynamics_depth(surface: np.ndarray, nx: int, run_in_steps: int, ends: str = "smooth") -> np.ndarray:
+def dynamics_depth(surface: np.ndarray, nx: int, run_in_steps: int, ends: str = "unworn") -> np.ndarray:
     """The rail-surface depth under the wheel at every dynamics step (run-in then the contact steps).
 
-    ends="smooth": zero off the analysed rail. ends="held": off the interior (the run-in, and the first
-    and last nx - 1 cells, which the contact grid's end effect wears less) the depth of the nearest
-    interior cell, so that the constant wear accumulated over the passages is no step for the wheel."""
+    ends="unworn" (old name "smooth"): zero off the analysed rail. ends="continued" (old name "held"): off
+    the interior (the run-in, and the first and last nx - 1 cells, which the contact grid's end effect
+    wears less) the depth of the nearest interior cell, so that the constant wear accumulated over the
+    passages is no step for the wheel."""
+    from .config import ENDS_OLD_NAMES
+
     line = centre_line(surface)
     n_rail = line.size
-    if ends == "held":
+    if ENDS_OLD_NAMES.get(ends, ends) == "continued":
         sl = slice(nx - 1, n_rail - nx + 1)
         if sl.stop - sl.start >= 1:
             line = line.copy()

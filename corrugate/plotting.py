@@ -10,6 +10,8 @@ Kinds (the figure types of Jin, Wen, Wang et al. 2005; `corrugate plot FILE KIND
 - `evolution`    peak-to-trough depth and drift against passage (Fig. 9's trend, conclusion 1)
 - `speeds`       histogram of the passage speeds (Fig. 17)
 - `flexibility`  static track flexibility FL(x) over sleeper spans from the dynamics module (Fig. 19)
+- `initiation`   where the wear undulation grows (distance x passage map) and its spectrum with the
+                 track's natural frequencies (corrugate.initiation_plot)
 
 Passage 0 means the initial surface (for `pattern` and `depth`). Every function takes the `ax` to draw
 on, labels the axes with units and returns `ax.figure`; none changes matplotlib's global style.
@@ -24,7 +26,7 @@ from .analysis import interior_slice, maximum_depth_line, sleeper_positions_m
 from .atomic import atomic_output
 from .errors import InputError
 
-KINDS = ("spectrum", "load", "depth", "pattern", "evolution", "speeds", "flexibility")
+KINDS = ("spectrum", "load", "depth", "pattern", "evolution", "speeds", "flexibility", "initiation")
 #: Kinds that can overlay more results files on the same axes (`corrugate plot --with`).
 OVERLAY_KINDS = ("spectrum", "load", "depth", "evolution")
 
@@ -252,7 +254,12 @@ def save_figure(results_paths, kind: str, output_path, passages=None, max_freque
     first = all_results[0]
     if kind != "flexibility" and first.complete_passages == 0:
         raise InputError("file", f"{paths[0].name} has no complete passage")
-    if kind == "pattern":
+    if kind == "initiation":
+        from .initiation_plot import plot_initiation
+
+        fig, axes = plt.subplots(2, 1, figsize=(8, 7), constrained_layout=True)
+        plot_initiation(axes, first, passages)
+    elif kind == "pattern":
         picks = passages or default_passages(first, "pattern")
         fig, axes = plt.subplots(len(picks), 1, figsize=(8, 2.4 * len(picks)), constrained_layout=True,
                                  squeeze=False)

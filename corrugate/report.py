@@ -4,7 +4,10 @@ from __future__ import annotations
 
 from .analysis import dominant_wavelength_m, surface_drift_m
 from .dynamics.spectrum import spectrum_peaks
+from .initiation import initiation_summary, rolling_directions
 from .store import open_results
+
+DIRECTION_NAMES = {1: "+x", -1: "-x"}
 
 
 def info_summary(path, n_peaks: int = 5) -> dict:
@@ -15,12 +18,14 @@ def info_summary(path, n_peaks: int = 5) -> dict:
     nx = int(a.get("elements_x", 21))
     dx = float(r.x_m[1] - r.x_m[0]) if r.x_m.size > 1 else 0.0
     wavelength = dominant_wavelength_m(r.initial_surface_depth_m, nx, dx) if dx else None
+    directions = rolling_directions(r)
     for k in range(r.complete_passages):
         peaks = spectrum_peaks(r["spectrum_frequency_Hz"][k], r["delta_load_spectrum_N"][k], n_peaks)  # above 10 Hz
         delta = r["load_N"][k] - r["static_load_N"][k]
         per_passage.append({
             "passage": k + 1,
             "speed_m_per_s": float(r["speed_m_per_s"][k]),
+            "rolling_direction": int(directions[k]),
             "peak_to_trough_m": float(r["peak_to_trough_m"][k]),
             "mean_wear_m": float(r["mean_wear_m"][k]),
             "frictional_work_J": float(r["frictional_work_J"][k]),
@@ -58,6 +63,7 @@ def info_summary(path, n_peaks: int = 5) -> dict:
         "initial_dominant_wavelength_m": wavelength,
         "drift_from_initial_m": last.get("drift_from_initial_m"),
         "passages": per_passage,
+        "initiation": initiation_summary(r) if r.complete_passages else {"defects": []},
     }
 
 
@@ -72,15 +78,47 @@ def format_info(summary: dict) -> str:
         f"rail grid {g['cells_across']} x {g['cells_along']} cells of {1e3 * (g['cell_length_m'] or 0):.3g} mm "
         f"({g['analysed_length_m']:.4g} m), {summary['steps_per_passage']} contact steps per passage",
         "",
-        f"{'k':>4} {'speed m/s':>10} {'p-t depth um':>13} {'mean wear nm':>13} {'work J':>10} "
+        f"{'k':>4} {'dir':>3} {'speed m/s':>10} {'p-t depth um':>13} {'mean wear nm':>13} {'work J':>10} "
         f"{'dP max/min kN':>16} {'drift mm':>9}  spectral peaks Hz",
     ]
     for p in summary["passages"]:
         peaks = ", ".join(f"{f:.1f}" for f in p["spectrum_peaks_Hz"][:3])
         drift = "-" if p["drift_from_initial_m"] is None else f"{1e3 * p['drift_from_initial_m']:+.2e}"
         lines.append(
-            f"{p['passage']:>4} {p['speed_m_per_s']:>10.3f} {1e6 * p['peak_to_trough_m']:>13.5g} "
+            f"{p['passage']:>4} {DIRECTION_NAMES[p['rolling_direction']]:>3} {p['speed_m_per_s']:>10.3f} "
+            f"{1e6 * p['peak_to_trough_m']:>13.5g} "
             f"{1e9 * p['mean_wear_m']:>13.4f} {p['frictional_work_J']:>10.3f} "
             f"{1e-3 * p['delta_load_max_N']:>7.2f}/{1e-3 * p['delta_load_min_N']:<8.2f} {drift:>9}  {peaks}"
         )
-    return "\n".join(lines)
+    return "\n".join(lines + format_initiation(summary["initiation"]))
+
+
+def _nm(values) -> str:
+    return " ".join(f"{1e9 * v:.3g}" for v in values)
+
+
+def format_initiation(initiation: dict) -> list[str]:
+    """The initiation analysis as text lines (none for a scenario without discrete defects)."""
+    if not initiation["defects"]:
+        return []
+    natural = ", ".join(f"{f:.1f}" for f in initiation["natural_frequencies_Hz"])
+    lines = ["", f"initiation: wear undulation beside each defect (accumulated wear minus its local trend, "
+             f"wavelengths 40-400 mm); track model's natural frequencies {natural} Hz"]
+    for d in initiation["defects"]:
+        lines += [f"defect {d['index']} ({d['kind']}, {d['start_m']:.4g}-{d['end_m']:.4g} m): RMS by "
+                  f"{1e3 * initiation['bin_m']:.0f} mm of distance from its edge, downstream side",
+                  f"{'k':>4} {'dir':>3} {'RMS nm':>9} {'growth nm':>10} {'upstream nm':>12}  "
+                  f"dominant Hz (wavelength mm)  RMS by distance nm"]
+        for p in d["passages"]:
+            down = p[p["downstream"]]
+            up = p["-x" if p["downstream"] == "+x" else "+x"]
+            if down is None:
+                lines.append(f"{p['passage']:>4} {p['downstream']:>3}  (no rail downstream in the interior)")
+                continue
+            peaks = ", ".join(f"{f:.0f} ({1e3 * w:.0f})" for f, w in
+                              zip(down["dominant_frequencies_Hz"], down["dominant_wavelengths_m"]))
+            upstream = "-" if up is None else f"{1e9 * up['rms_m']:.3g}"
+            lines.append(f"{p['passage']:>4} {p['downstream']:>3} {1e9 * down['rms_m']:>9.3g} "
+                         f"{1e9 * down['growth_m_per_passage']:>+10.3g} {upstream:>12}  {peaks}  "
+                         f"{_nm(down['rms_by_distance_m'])}")
+    return lines

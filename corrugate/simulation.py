@@ -9,7 +9,8 @@ schedule is a pure function of the scenario, so a resumed run continues it exact
 simulated passage stands for `wear.scale` real ones (recorded at the root of the results file).
 
 Dynamics placement: the analysed rail starts above a sleeper near the middle of the dynamics model's
-rail (x_dyn = x + dynamics_offset_m, recorded), with the run-in before it.
+rail (x_dyn = x + dynamics_offset_m, recorded), with the run-in before it. Running direction: forward,
+backward or alternating per passage (corrugate.direction), a pure function of the scenario too.
 """
 
 from __future__ import annotations
@@ -201,7 +202,7 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
     `stop_after` ends the run after that many passages in this call (for tests); the file then stays
     partial and can be resumed."""
     from . import __version__
-    from .passage import run_passage
+    from .direction import directed_setups, passage_directions, run_directed_passage
     from .store import ResultsWriter, partial_path
 
     progress = progress or Progress()
@@ -224,6 +225,8 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
     setup = prepared.setup
     digest = scenario.sha256()
     K = scenario.passages
+    directions = passage_directions(scenario.direction, K)
+    setups = directed_setups(setup, prepared.initial_surface.shape[1], directions)
     if resume:
         resumption = {"command_line": command_line if command_line is not None else " ".join(sys.argv),
                       "utc": datetime.now(timezone.utc).isoformat(timespec="seconds"),
@@ -270,11 +273,11 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
         for k in range(first, last):
             speed = prepared.speeds[k]
             progress.passage_started(k, K, speed, prepared.n_steps)
-            result = run_passage(setup, surface, speed, on_step=progress.step)
+            result = run_directed_passage(setups, surface, speed, directions[k], on_step=progress.step)
             surface = surface + result.wear_m
             dt = setup.step_m / speed
             freq, amp = delta_load_spectrum(result.delta_load_N, dt)
-            metrics = passage_metrics(result, surface, nx, cell_area)
+            metrics = {**passage_metrics(result, surface, nx, cell_area), "rolling_direction": directions[k]}
             writer.append(k, {
                 "surface_depth_m": surface, "wear_depth_m": result.wear_m, "load_N": result.load_N,
                 "contact_position_m": result.position_m, "time_s": result.time_s,

@@ -14,7 +14,8 @@ Layout (netCDF-4 compatible: every dimension is an HDF5 dimension scale, every a
     spectrum_frequency_Hz(passage, frequency_bin), delta_load_spectrum_N(passage, frequency_bin)
                                           linear spectrum of Delta P = P - P_static over the contact steps
     speed_m_per_s, static_load_N, peak_to_trough_m, mean_wear_m, frictional_work_J,
-    wear_volume_m3 (passage)              per-passage scalars
+    wear_volume_m3, rolling_direction (passage)   per-passage scalars (rolling_direction: +1 forward,
+                                          -1 backward; absent in files made before issue 8: all +1)
     passage_complete(passage)             1 once everything of passage k is written (the marker)
 
 Root attributes: corrugate_version, git_revision, scenario_yaml, scenario_sha256, solver_backend,
@@ -60,7 +61,10 @@ PER_PASSAGE_SCALARS = {
     "mean_wear_m": "m",
     "frictional_work_J": "J",
     "wear_volume_m3": "m^3",
+    "rolling_direction": "1",
 }
+#: per-passage scalars added after the first files were written: their value in those files' passages
+SCALARS_OF_OLDER_FILES = {"rolling_direction": 1.0}
 
 
 def partial_path(path: Path) -> Path:
@@ -215,6 +219,10 @@ class ResultsWriter:
         _remove_leftovers(final_path)
 
         def reopen(f: h5py.File) -> None:
+            for name, value in SCALARS_OF_OLDER_FILES.items():
+                if name not in f:
+                    _variable(f, name, ("passage",), (f["passage"].shape[0],), PER_PASSAGE_SCALARS[name])
+                    f[name][:n_complete] = value
             _set_passage_count(f, rows)
             # the rows after the complete passages, zeroed: this clears what an interrupted write left
             # and allocates their chunks now also in a file made without early allocation (before

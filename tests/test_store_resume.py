@@ -217,7 +217,7 @@ def _tiny_writer(path: Path, passages: int):
                   "creep_force_N": rng.random((30, 2)), "spectrum_frequency_Hz": rng.random(16),
                   "delta_load_spectrum_N": rng.random(16)}
         scalars = {"speed_m_per_s": 22.2, "static_load_N": 1e5, "peak_to_trough_m": 1e-6, "mean_wear_m": 1e-9,
-                   "frictional_work_J": 150.0, "wear_volume_m3": 1e-12}
+                   "frictional_work_J": 150.0, "wear_volume_m3": 1e-12, "rolling_direction": 1.0}
         return arrays, scalars
 
     return writer, passage
@@ -239,7 +239,7 @@ def test_writing_a_passage_changes_only_the_bytes_of_its_own_chunks(tmp_path):
         for name in names:
             info = f[name].id.get_chunk_info_by_coord((1,) + (0,) * (f[name].ndim - 1))
             inside[info.byte_offset:info.byte_offset + info.size] = True
-    assert len(names) == 15 and changed.size > 0
+    assert len(names) == 16 and changed.size > 0
     assert inside[changed].all(), f"{np.count_nonzero(~inside[changed])} bytes changed outside passage 2's chunks"
 
 
