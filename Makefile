@@ -129,8 +129,11 @@ $(BOUNDARY)/figures/initiation_sec4_2_continued.png: $(PAPER)/sec4_2_roughness.h
 $(BOUNDARY)/figures/initiation_sec4_2_unworn.png: $(BOUNDARY)/sec4_2_roughness_unworn.h5 | $(BOUNDARY)
 	mkdir -p $(@D)
 	$(PLOT) $< initiation -o $@ --passages 1,10,30,50
+$(BOUNDARY)/figures/sec4_2_where_the_readings_differ.png: $(PAPER)/sec4_2_roughness.h5 $(BOUNDARY)/sec4_2_roughness_unworn.h5
+	mkdir -p $(@D)
+	$(BIN)/python -m corrugate.boundary_readings $(PAPER) $(BOUNDARY) --figure $@
 boundary-readings: $(BOUNDARY)/numbers.json $(BOUNDARY)/figures/initiation_sec4_2_continued.png \
-	$(BOUNDARY)/figures/initiation_sec4_2_unworn.png
+	$(BOUNDARY)/figures/initiation_sec4_2_unworn.png $(BOUNDARY)/figures/sec4_2_where_the_readings_differ.png
 	@echo "wrote $(BOUNDARY)/numbers.json and $(BOUNDARY)/figures/"
 
 # the README's dipped-weld example (configs/dipped_weld.yaml): run, info, the initiation figure

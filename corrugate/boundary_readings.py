@@ -11,7 +11,6 @@ by stretch. Files that are missing are skipped; every number is computed from th
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
@@ -19,9 +18,9 @@ import numpy as np
 
 from .analysis import interior_slice
 from .atomic import atomic_output
-from .initiation import undulation_map
+from .initiation import BAND_M, band_passed, natural_frequencies, undulation_map, undulation_spectrum
 from .passage import centre_line
-from .reproduction import periodic, roughness
+from .reproduction import periodic, roughness, write_json
 from .store import open_results
 
 ROUGHNESS_PASSAGES = (1, 5, 10, 20, 30, 50)
@@ -64,6 +63,79 @@ def surface_difference(a, b, passages) -> dict:
     return out
 
 
+#: where the entry step's ringing is analysed: the first metres of the interior [m]
+ENTRY_STRETCH_M = 0.4
+
+
+def _difference_line(continued, unworn):
+    """The centre-line surface of the unworn reading minus the continued one after passage k."""
+    return lambda k: centre_line(unworn["surface_depth_m"][k - 1] - continued["surface_depth_m"][k - 1])
+
+
+def _entry_cells(r) -> np.ndarray:
+    nx = int(r.attrs.get("elements_x", 21))
+    sl = interior_slice(r.x_m.size, nx)
+    cells = np.arange(sl.start, sl.stop)
+    return cells[r.x_m[cells] < ENTRY_STRETCH_M]
+
+
+def entry_difference(continued, unworn, passages) -> dict:
+    """The unworn minus the continued surface over the first ENTRY_STRETCH_M of the interior (40-400 mm):
+    its RMS [nm] and its dominant frequencies v / lambda [Hz] (with the wavelengths [mm]) per passage."""
+    from .dynamics import spectrum_peaks
+
+    dx = float(continued.x_m[1] - continued.x_m[0])
+    cells = _entry_cells(continued)
+    line = _difference_line(continued, unworn)
+    out = {}
+    for k in passages:
+        if k > min(continued.complete_passages, unworn.complete_passages):
+            continue
+        u = band_passed(line(k)[cells], dx, *BAND_M)
+        speed = float(np.mean(continued["speed_m_per_s"][:k]))
+        f, a = undulation_spectrum(u, dx, speed)
+        peaks = spectrum_peaks(f, a, 3)
+        out[k] = {"rms_nm": 1e9 * float(np.sqrt(np.mean(u ** 2))), "dominant_frequencies_Hz": peaks,
+                  "dominant_wavelengths_mm": [1e3 * speed / fp for fp in peaks]}
+    return out
+
+
+def entry_figure(continued, unworn, output, passages=(10, 30, 50)) -> None:
+    """Where the two readings differ (the mechanism): the map of their surfaces' difference along the
+    rail against passage, and its spectrum over the first ENTRY_STRETCH_M with the natural frequencies."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .initiation_plot import draw_map
+
+    dx = float(continued.x_m[1] - continued.x_m[0])
+    centres, rms = undulation_map(continued, line=_difference_line(continued, unworn))
+    fig, axes = plt.subplots(2, 1, figsize=(8, 7), constrained_layout=True)
+    draw_map(axes[0], centres, rms, label="unworn - continued: RMS [nm] (40-400 mm)")
+    axes[0].set_title(f"{continued.attrs.get('scenario_name', '')}: where the unworn reading's surface "
+                      f"departs from the continued one", fontsize="medium")
+    cells = _entry_cells(continued)
+    for k in passages:
+        if k <= rms.shape[0]:
+            u = band_passed(_difference_line(continued, unworn)(k)[cells], dx, *BAND_M)
+            f, a = undulation_spectrum(u, dx, float(np.mean(continued["speed_m_per_s"][:k])))
+            axes[1].plot(f, 1e9 * a, lw=1, label=f"passage {k}")
+    for i, fn in enumerate(natural_frequencies(continued)):
+        axes[1].axvline(fn, color="k", ls="--", lw=0.8, label="track natural frequencies" if i == 0 else None)
+    axes[1].set_xlim(0, 1000)
+    axes[1].set_xlabel("frequency v / lambda [Hz]")
+    axes[1].set_ylabel("amplitude [nm]")
+    axes[1].set_title(f"spectrum of the difference over the first {ENTRY_STRETCH_M:g} m", fontsize="medium")
+    axes[1].legend(fontsize="small")
+    try:
+        with atomic_output(output) as tmp:
+            fig.savefig(tmp, dpi=90)
+    finally:
+        plt.close(fig)
+
+
 def collect(paper_folder, boundary_folder) -> dict:
     out: dict = {}
     for name, numbers in CASES.items():
@@ -80,6 +152,7 @@ def collect(paper_folder, boundary_folder) -> dict:
         if len(runs) == 2:
             case["surface_difference_rms_by_stretch_nm"] = surface_difference(runs["continued"], runs["unworn"],
                                                                               passages)
+            case["entry_difference"] = entry_difference(runs["continued"], runs["unworn"], passages)
         out[name] = case
     return out
 
@@ -91,13 +164,14 @@ def main(argv=None) -> int:
     parser.add_argument("paper_folder", help="the continued reading's results files (runs/paper)")
     parser.add_argument("boundary_folder", help="the unworn reading's results files (runs/boundary)")
     parser.add_argument("-o", "--output", help="JSON file (default: stdout)")
+    parser.add_argument("--figure", help="instead: the Sec. 4.2 figure of where the readings differ (PNG)")
     args = parser.parse_args(argv)
-    text = json.dumps(collect(args.paper_folder, args.boundary_folder), indent=1)
-    if args.output:
-        with atomic_output(args.output) as tmp:
-            tmp.write_text(text + "\n")
+    if args.figure:
+        name = "sec4_2_roughness"
+        entry_figure(open_results(Path(args.paper_folder) / f"{name}.h5"),
+                     open_results(Path(args.boundary_folder) / f"{name}_unworn.h5"), args.figure)
     else:
-        print(text)
+        write_json(collect(args.paper_folder, args.boundary_folder), args.output)
     return 0
 
 

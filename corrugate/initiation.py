@@ -178,11 +178,13 @@ def band_passed(line: np.ndarray, dx: float, shortest_m: float, longest_m: float
     return np.fft.irfft(np.fft.rfft(both) * band_weight(wavelength, shortest_m, longest_m), both.size)[:u.size]
 
 
-def undulation_map(results, bin_m: float = 0.02, shortest_m: float = BAND_M[0], longest_m: float = BAND_M[1]):
+def undulation_map(results, bin_m: float = 0.02, shortest_m: float = BAND_M[0], longest_m: float = BAND_M[1],
+                   line=None):
     """(bin centres x [m], RMS [m] of shape (passages, bins)): the accumulated wear's undulation
     (`band_passed`) as RMS in bins along the interior after each passage, on each side region of the
     defects (the defects and the contact grid's reach beside them are NaN) or, without defects, over
-    the whole interior."""
+    the whole interior. `line(k)` replaces the accumulated wear after passage k by another profile
+    (e.g. the difference of two runs' surfaces)."""
     nx = int(results.attrs.get("elements_x", 21))
     x = results.x_m
     dx = float(x[1] - x[0])
@@ -195,9 +197,9 @@ def undulation_map(results, bin_m: float = 0.02, shortest_m: float = BAND_M[0], 
     rms = np.full((results.complete_passages, bins), np.nan)
     for k in range(1, results.complete_passages + 1):
         u = np.full(x.size, np.nan)
-        line = accumulated_wear_line(results, k)
+        profile = accumulated_wear_line(results, k) if line is None else line(k)
         for cells in groups:
-            u[cells] = band_passed(line[cells], dx, shortest_m, longest_m)
+            u[cells] = band_passed(profile[cells], dx, shortest_m, longest_m)
         for b in range(bins):
             values = u[which == b]
             values = values[np.isfinite(values)]

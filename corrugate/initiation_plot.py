@@ -18,27 +18,29 @@ from .initiation import (BAND_M, accumulated_wear_line, band_passed, natural_fre
                          side_regions, undulation_map, undulation_spectrum)
 
 
-def _map(ax, results, regions):
+def draw_map(ax, centres_m, rms_m, label: str = "undulation RMS [nm] (40-400 mm, 20 mm bins)"):
+    """RMS [m] of shape (passages, bins) at bin centres [m] as a distance x passage map, log colours
+    over three decades."""
     from matplotlib.colors import LogNorm
 
-    centres, rms = undulation_map(results)
-    nx = int(results.attrs.get("elements_x", 21))
-    dx = float(results.x_m[1] - results.x_m[0])
-    for d in regions:
-        blank = (centres > d["start_m"] - nx * dx) & (centres < d["end_m"] + nx * dx)
-        rms[:, blank] = np.nan
-        for edge in (d["start_m"], d["end_m"]):
-            ax.axvline(1e3 * edge, color="w", lw=0.8, ls="--")
-    x_edges = np.r_[1.5 * centres[0] - 0.5 * centres[1], 0.5 * (centres[1:] + centres[:-1]),
-                    1.5 * centres[-1] - 0.5 * centres[-2]]
-    k_edges = np.arange(results.complete_passages + 1) + 0.5
-    positive = rms[np.isfinite(rms) & (rms > 0)]
+    c = np.asarray(centres_m)
+    x_edges = np.r_[1.5 * c[0] - 0.5 * c[1], 0.5 * (c[1:] + c[:-1]), 1.5 * c[-1] - 0.5 * c[-2]]
+    k_edges = np.arange(rms_m.shape[0] + 1) + 0.5
+    positive = rms_m[np.isfinite(rms_m) & (rms_m > 0)]
     top = positive.max() if positive.size else 1e-12
-    mesh = ax.pcolormesh(1e3 * x_edges, k_edges, 1e9 * np.where(rms > 0, rms, np.nan),
+    mesh = ax.pcolormesh(1e3 * x_edges, k_edges, 1e9 * np.where(rms_m > 0, rms_m, np.nan),
                          norm=LogNorm(vmin=1e9 * top / 1e3, vmax=1e9 * top), cmap="magma")
-    ax.figure.colorbar(mesh, ax=ax, label="undulation RMS [nm] (40-400 mm, 20 mm bins)")
+    ax.figure.colorbar(mesh, ax=ax, label=label)
     ax.set_xlabel("x along the rail [mm]")
     ax.set_ylabel("wheel passage k [-]")
+
+
+def _map(ax, results, regions):
+    centres, rms = undulation_map(results)
+    for d in regions:
+        for edge in (d["start_m"], d["end_m"]):
+            ax.axvline(1e3 * edge, color="w", lw=0.8, ls="--")
+    draw_map(ax, centres, rms)
     signs = set(rolling_directions(results).tolist())
     running = {1.0: "+x", -1.0: "-x"}
     ax.set_title(f"{results.attrs.get('scenario_name', '')}: accumulated wear undulation "

@@ -262,13 +262,18 @@ def main(argv=None) -> int:
         numbers = collect(args.folder)
     else:
         parser.error("give the folder of the paper's results files, or --wear-scale-check FILE ...")
+    write_json(numbers, args.output)
+    return 0
+
+
+def write_json(numbers: dict, output=None) -> None:
+    """The numbers as indented JSON into `output` (atomically) or, without one, on stdout."""
     text = json.dumps(numbers, indent=1)
-    if args.output:
-        with atomic_output(args.output) as tmp:
+    if output:
+        with atomic_output(output) as tmp:
             tmp.write_text(text + "\n")
     else:
         print(text)
-    return 0
 
 
 if __name__ == "__main__":
