@@ -134,7 +134,9 @@ $(BOUNDARY)/figures/sec4_2_where_the_readings_differ.png: $(PAPER)/sec4_2_roughn
 	$(BIN)/python -m corrugate.boundary_readings $(PAPER) $(BOUNDARY) --figure $@
 boundary-readings: $(BOUNDARY)/numbers.json $(BOUNDARY)/figures/initiation_sec4_2_continued.png \
 	$(BOUNDARY)/figures/initiation_sec4_2_unworn.png $(BOUNDARY)/figures/sec4_2_where_the_readings_differ.png
-	@echo "wrote $(BOUNDARY)/numbers.json and $(BOUNDARY)/figures/"
+	mkdir -p docs/figures
+	cp $(BOUNDARY)/figures/sec4_2_where_the_readings_differ.png docs/figures/
+	@echo "wrote $(BOUNDARY)/numbers.json, $(BOUNDARY)/figures/ and docs/figures/sec4_2_where_the_readings_differ.png"
 
 # the README's dipped-weld example (configs/dipped_weld.yaml): run, info, the initiation figure
 dipped-weld: $(STAMP)

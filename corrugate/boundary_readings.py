@@ -100,6 +100,25 @@ def entry_difference(continued, unworn, passages) -> dict:
     return out
 
 
+def load_beyond_entry(r, passages, from_m: float = 0.5) -> dict:
+    """Delta P [N] at the track model's natural frequencies and in 70-300 Hz over the contact positions
+    beyond `from_m` only (the passage's spectrum without the rail's entry), per passage."""
+    from .analysis import amplitude_near, band_amplitude
+    from .dynamics import linear_spectrum
+
+    out = {}
+    for k in passages:
+        if k > r.complete_passages:
+            continue
+        keep = r["contact_position_m"][k - 1] >= from_m
+        dt = float(np.median(np.diff(r["time_s"][k - 1])))
+        f, a = linear_spectrum((r["load_N"][k - 1] - r["static_load_N"][k - 1])[keep], dt)
+        width = 1.5 * (f[1] - f[0])
+        out[k] = {**{f"{fn:.1f} Hz": amplitude_near(f, a, fn, width) for fn in natural_frequencies(r)},
+                  "70-300 Hz": band_amplitude(f, a, 70.0, 300.0)}
+    return out
+
+
 def entry_figure(continued, unworn, output, passages=(10, 30, 50)) -> None:
     """Where the two readings differ (the mechanism): the map of their surfaces' difference along the
     rail against passage, and its spectrum over the first ENTRY_STRETCH_M with the natural frequencies."""
@@ -148,7 +167,8 @@ def collect(paper_folder, boundary_folder) -> dict:
         for reading, r in runs.items():
             case[reading] = {"file": str(files[reading]), "complete_passages": r.complete_passages,
                              **(roughness(r, passages) if numbers is roughness else periodic(r)),
-                             "undulation_rms_by_stretch_nm": where_along(r, passages)}
+                             "undulation_rms_by_stretch_nm": where_along(r, passages),
+                             "delta_P_beyond_0_5_m_N": load_beyond_entry(r, passages)}
         if len(runs) == 2:
             case["surface_difference_rms_by_stretch_nm"] = surface_difference(runs["continued"], runs["unworn"],
                                                                               passages)
