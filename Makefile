@@ -123,17 +123,10 @@ boundary-data: $(addprefix $(PAPER)/,$(addsuffix .h5,$(BOUNDARY_CASES))) \
 	$(addprefix $(BOUNDARY)/,$(addsuffix _unworn.h5,$(BOUNDARY_CASES)))
 $(BOUNDARY)/numbers.json: boundary-data
 	$(BIN)/python -m corrugate.boundary_readings $(PAPER) $(BOUNDARY) -o $@
-$(BOUNDARY)/figures/initiation_sec4_2_continued.png: $(PAPER)/sec4_2_roughness.h5 | $(BOUNDARY)
-	mkdir -p $(@D)
-	$(PLOT) $< initiation -o $@ --passages 1,10,30,50
-$(BOUNDARY)/figures/initiation_sec4_2_unworn.png: $(BOUNDARY)/sec4_2_roughness_unworn.h5 | $(BOUNDARY)
-	mkdir -p $(@D)
-	$(PLOT) $< initiation -o $@ --passages 1,10,30,50
 $(BOUNDARY)/figures/sec4_2_where_the_readings_differ.png: $(PAPER)/sec4_2_roughness.h5 $(BOUNDARY)/sec4_2_roughness_unworn.h5
 	mkdir -p $(@D)
 	$(BIN)/python -m corrugate.boundary_readings $(PAPER) $(BOUNDARY) --figure $@
-boundary-readings: $(BOUNDARY)/numbers.json $(BOUNDARY)/figures/initiation_sec4_2_continued.png \
-	$(BOUNDARY)/figures/initiation_sec4_2_unworn.png $(BOUNDARY)/figures/sec4_2_where_the_readings_differ.png
+boundary-readings: $(BOUNDARY)/numbers.json $(BOUNDARY)/figures/sec4_2_where_the_readings_differ.png
 	mkdir -p docs/figures
 	cp $(BOUNDARY)/figures/sec4_2_where_the_readings_differ.png docs/figures/
 	@echo "wrote $(BOUNDARY)/numbers.json, $(BOUNDARY)/figures/ and docs/figures/sec4_2_where_the_readings_differ.png"
