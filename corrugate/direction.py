@@ -7,7 +7,9 @@ computed in that turned frame by corrugate.passage.run_passage and its results a
 wear onto the rail's own cells, the contact position to x = L - x', the creep forces (on the wheel) to
 the rail's axes (both components change sign). The rail of the track model is regular (sleepers at
 first + i * pitch), so in the turned frame it is the same model placed with another offset
-(`turned_offset_m`), the one whose sleepers fall on the turned positions of the real ones.
+(`turned_offset_m`), the one whose sleepers fall on the turned positions of the real ones. FL* of
+Eqs. (22-24) is evaluated in the turned frame too: its static part is symmetric within a sleeper span,
+and the Eq. (24) modulation runs in the wheel's own direction of travel.
 
 Stored per passage as `rolling_direction` (+1 forward, -1 backward) in the results file.
 """

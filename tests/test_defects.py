@@ -125,3 +125,18 @@ def test_a_file_written_before_issue_8_reads_as_forward_and_resumes(tmp_path):
     writer.append(1, arrays, {**scalars, "rolling_direction": -1.0})
     assert writer.finish(2) == final
     assert open_results(final)["rolling_direction"].tolist() == [1.0, -1.0]
+
+
+def test_defect_extents_from_the_entries_of_a_results_file():
+    """The initiation analysis finds each discrete defect from the scenario stored in the file: exact
+    arithmetic of the entries (a scratch without start_m sits in the middle of the rail)."""
+    from corrugate.defects import defects
+
+    found = defects([{"kind": "periodic", "wavelength_m": 0.08},
+                     {"kind": "step", "start_m": 0.3, "ramp_m": 0.02, "depth_m": 1e-6},
+                     {"kind": "scratch", "length_m": 0.03, "depth_m": 1e-5, "start_m": None},
+                     {"kind": "dip", "start_m": 0.1, "length_m": 0.05, "depth_m": 2e-5}], 0.4)
+    assert [(d["index"], d["kind"]) for d in found] == [(1, "step"), (2, "scratch"), (3, "dip")]
+    assert (found[0]["start_m"], found[0]["end_m"]) == (0.3, 0.32)
+    assert found[1]["start_m"] == pytest.approx(0.185, abs=1e-15) and found[1]["end_m"] == pytest.approx(0.215, abs=1e-15)
+    assert found[2]["start_m"] == 0.1 and found[2]["end_m"] == pytest.approx(0.15, abs=1e-15)
