@@ -128,8 +128,8 @@ def test_a_file_written_before_issue_8_reads_as_forward_and_resumes(tmp_path):
 
 
 def test_defect_extents_from_the_entries_of_a_results_file():
-    """The initiation analysis finds each discrete defect from the scenario stored in the file: exact
-    arithmetic of the entries (a scratch without start_m sits in the middle of the rail)."""
+    """The initiation analysis finds each discrete defect from the scenario stored in the file, to rounding
+    (1e-15 m): a scratch without start_m sits in the middle of the rail."""
     from corrugate.defects import defects
 
     found = defects([{"kind": "periodic", "wavelength_m": 0.08},
