@@ -111,8 +111,8 @@ check-wear-scale: $(CHECKS)/roughness_wear_scale_200.h5 $(CHECKS)/roughness_wear
 
 # REPRODUCTION.md's conclusion 2 and Figs. 9, 11, 14-15 with both readings of the rail outside the
 # analysed area (issue 8): continued = the configs/paper runs, unworn = configs/boundary/. Sec. 4.2 at the
-# paper's 2 m with 50 passages, Sec. 4.1 at 0.6 m with 100; about 60 min of CPU in all (make -j2: ~35 min
-# on 2 free cores).
+# paper's 2 m with 50 passages, Sec. 4.1 at 0.6 m with 100 (measured two at a time on the busy 2-core
+# machine: 26 min for each 2 m run, 3-8 min for each 0.6 m one).
 BOUNDARY := runs/boundary
 BOUNDARY_CASES := sec4_2_roughness $(foreach w,$(P41),sec4_1_periodic_$(w))
 $(BOUNDARY):
