@@ -140,3 +140,21 @@ def test_defect_extents_from_the_entries_of_a_results_file():
     assert (found[0]["start_m"], found[0]["end_m"]) == (0.3, 0.32)
     assert found[1]["start_m"] == pytest.approx(0.185, abs=1e-15) and found[1]["end_m"] == pytest.approx(0.215, abs=1e-15)
     assert found[2]["start_m"] == 0.1 and found[2]["end_m"] == pytest.approx(0.15, abs=1e-15)
+
+
+@pytest.mark.parametrize("length_m", [0.5, 0.6, 1.23])
+def test_the_turned_frame_of_a_backward_passage_has_the_sleepers_where_they_are(length_m):
+    """A real sleeper at x_s on the analysed rail is at L - x_s in the turned frame; with the turned offset
+    the track model has a sleeper there (to 1e-9 m: rounding), and the offset stays within half a pitch of
+    the forward one."""
+    from corrugate.direction import turned_offset_m
+    from corrugate.simulation import prepare
+
+    setup = prepare(scenario_from_dict({"rail": {"analysed_length_m": length_m}})).setup
+    params = setup.dynamics_params
+    sleepers = params.sleeper_positions_m
+    on_rail = sleepers[(sleepers >= setup.dynamics_offset_m) & (sleepers <= setup.dynamics_offset_m + length_m)]
+    turned = turned_offset_m(setup, length_m)
+    for x_s in on_rail - setup.dynamics_offset_m:
+        assert np.min(np.abs(sleepers - (length_m - x_s + turned))) < 1e-9
+    assert abs(turned - setup.dynamics_offset_m) <= 0.5 * params.sleeper_pitch_m + 1e-12
