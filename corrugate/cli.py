@@ -22,6 +22,20 @@ app = typer.Typer(
 INPUT_ERROR_EXIT_CODE = 2
 
 
+def _print_version(value: bool) -> None:
+    if value:
+        from . import __version__
+
+        typer.echo(f"corrugate {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _options(version: bool = typer.Option(False, "--version", callback=_print_version, is_eager=True,
+                                          help="Print the version and exit.")):
+    """Rail corrugation initiation and growth (Jin, Wen, Wang et al., J. Sound Vib. 2005)."""
+
+
 def reports_input_errors(command):
     """Turn InputError into a one-line message and exit code 2."""
 

@@ -110,7 +110,7 @@ def plot_load(ax, results, passages=None, label=None, surface=False):
         twin = ax.twinx()
         line = centre_line(results.initial_surface_depth_m)
         twin.plot(1e3 * results.x_m, 1e6 * line, "k--", lw=0.8, label="initial surface depth")
-        twin.set_ylabel("initial surface depth [um] (down = dip)")
+        twin.set_ylabel("initial surface depth [µm] (down = dip)")
         twin.invert_yaxis()
         twin.legend(fontsize="small", loc="upper right")
     return ax.figure
@@ -127,7 +127,7 @@ def plot_depth(ax, results, passages=None, label=None):
         line = maximum_depth_line(_surface(results, k))[sl]
         ax.plot(1e3 * x[sl], 1e6 * (line - line.mean()), lw=1.1, label=f"{name}, {_passage_name(k)}")
     ax.set_xlabel("x along the rail [mm] (rolling direction +x)")
-    ax.set_ylabel("maximum depth, constant wear removed [um] (down = deeper)")
+    ax.set_ylabel("maximum depth, constant wear removed [µm] (down = deeper)")
     if not ax.yaxis_inverted():  # once, also when more files are drawn on the same axes
         ax.invert_yaxis()
     if _has_sleeper_flexibility(results):
@@ -152,15 +152,16 @@ def plot_pattern(ax, results, passage=None, undulation=False, length_m=None, lev
         keep = x <= length_m
         x, depth = x[keep], depth[:, keep]
     cs = ax.contourf(1e3 * x, 1e3 * y, 1e6 * depth, levels=levels, cmap="viridis")
-    ax.figure.colorbar(cs, ax=ax, label="depth [um]" + (" (row mean removed)" if undulation else ""))
+    ax.figure.colorbar(cs, ax=ax, label="depth [µm]")  # short: a pattern panel is 2.4 inches tall
     ax.set_xlabel("x along the rail [mm]")
     ax.set_ylabel("y across [mm]")
-    ax.set_title(f"{_label(results)}: {_passage_name(k)}", fontsize="medium")
+    ax.set_title(f"{_label(results)}: {_passage_name(k)}" + (", row mean removed" if undulation else ""),
+                 fontsize="medium")
     return ax.figure
 
 
 def plot_evolution(ax, results, label=None, drift_ax=None):
-    """Peak-to-trough depth [um] (solid, left axis) and drift from the initial surface [mm] (dashed,
+    """Peak-to-trough depth [µm] (solid, left axis) and drift from the initial surface [mm] (dashed,
     `drift_ax`, a twin axis made if not given) against passage."""
     from .analysis import drift_series_m, peak_to_trough_m
 
@@ -176,7 +177,7 @@ def plot_evolution(ax, results, label=None, drift_ax=None):
         drift_ax.plot(np.r_[0, k], 1e3 * np.r_[0.0, drift], ls="--", lw=1, color=line.get_color(),
                       label=f"{name}: drift")
     ax.set_xlabel("wheel passage k [-]")
-    ax.set_ylabel("peak-to-trough depth [um] (solid)")
+    ax.set_ylabel("peak-to-trough depth [µm] (solid)")
     drift_ax.set_ylabel("drift [mm] (dashed; + = rolling direction)")
     ax.legend(fontsize="small", loc="lower left")
     return ax.figure

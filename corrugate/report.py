@@ -72,7 +72,7 @@ def format_info(summary: dict) -> str:
         f"rail grid {g['cells_across']} x {g['cells_along']} cells of {1e3 * (g['cell_length_m'] or 0):.3g} mm "
         f"({g['analysed_length_m']:.4g} m), {summary['steps_per_passage']} contact steps per passage",
         "",
-        f"{'k':>4} {'speed m/s':>10} {'p-t depth um':>13} {'mean wear nm':>13} {'work J':>10} "
+        f"{'k':>4} {'speed m/s':>10} {'p-t depth µm':>13} {'mean wear nm':>13} {'work J':>10} "
         f"{'dP max/min kN':>16} {'drift mm':>9}  spectral peaks Hz",
     ]
     for p in summary["passages"]:
