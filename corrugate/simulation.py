@@ -190,21 +190,16 @@ def check_output_path(output: Path) -> Path:
     return output
 
 
-def run(scenario, output: str | Path | None = None, *, passages: Optional[int] = None,
-        solver: Optional[str] = None, resume: bool = False, overwrite: bool = False,
-        progress: Optional[Progress] = None, command_line: Optional[str] = None,
-        stop_after: Optional[int] = None) -> Path:
+def run(scenario, output: str | Path | None = None, **options) -> Path:
     """Run a scenario into an HDF5 results file and return its path.
 
     `output` defaults to runs/<scenario name>.h5 (runs/ is created if needed). With resume=True the
     run continues after the last complete passage of the file (refused if the scenario differs).
     `stop_after` ends the run after that many passages in this call (for tests); the file then stays
-    partial and can be resumed."""
-    from . import __version__
-    from .passage import run_passage
-    from .store import ResultsWriter, partial_path
+    partial and can be resumed. The output is locked while the run writes it: a second run on the same
+    output is refused (corrugate.output_lock)."""
+    from .output_lock import exclusive_output
 
-    progress = progress or Progress()
     if isinstance(scenario, (str, Path)):
         from .config import load_scenario
 
@@ -214,6 +209,19 @@ def run(scenario, output: str | Path | None = None, *, passages: Optional[int] =
         runs.mkdir(exist_ok=True)
         output = runs / f"{scenario.name or 'scenario'}.h5"
     output = check_output_path(Path(output))
+    with exclusive_output(output):
+        return _run_locked(scenario, output, **options)
+
+
+def _run_locked(scenario, output: Path, *, passages: Optional[int] = None,
+                solver: Optional[str] = None, resume: bool = False, overwrite: bool = False,
+                progress: Optional[Progress] = None, command_line: Optional[str] = None,
+                stop_after: Optional[int] = None) -> Path:
+    from . import __version__
+    from .passage import run_passage
+    from .store import ResultsWriter, partial_path
+
+    progress = progress or Progress()
     part = partial_path(output)
     if not resume:
         existing = [p for p in (output, part) if p.exists()]
