@@ -62,7 +62,9 @@ def contact(
 ):
     """Solve one wheel-rail contact case: steady rolling or N transient steps."""
     from .contact.case import load_case, run_case, format_table, write_case_arrays
+    from .contact.solver import check_backend
 
+    check_backend(solver)
     case_model = load_case(case)
     result = run_case(case_model, solver=solver, output_path=output)
     if json_output:
@@ -125,10 +127,14 @@ def info(
 @app.command()
 @reports_input_errors
 def validate(scenario: Path = typer.Argument(..., help="Scenario YAML to check.")):
-    """Check a scenario file; prints `ok` or one line naming the bad field (exit code 2)."""
+    """Check a scenario file; prints `ok` or one line naming the bad field (exit code 2).
+
+    It makes every check `run` makes before the first passage (it builds the run, writing nothing)."""
     from .config import load_scenario
+    from .simulation import prepare
 
     model = load_scenario(scenario)
+    prepare(model)
     typer.echo(f"ok: {scenario} ({model.passages} passages, hash {model.sha256()[:12]})")
 
 

@@ -24,8 +24,11 @@ import math
 from pathlib import Path
 from typing import Annotated, Literal, Optional, Union
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import BaseModel, Field, ValidationError, field_validator, model_validator
 
+from .bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, AmplitudeRatio, ContactAngleDeg, CreepageRatio,
+                     ElementSizeM, FrictionCoefficient, NonNegativeFloat, PoissonRatio, PositiveFloat, SpinPerM,
+                     WheelsetAngleDeg, require_memory)
 from .errors import InputError, from_validation_error
 
 #: Eq. (2): creepages of wheel 1 and wheel 2 (spin converted from 1/mm to 1/m).
@@ -46,16 +49,19 @@ PAPER_STATIC_WHEEL_LOAD_N = 21000.0 * 9.8 / 2.0
 FIG17_SPEEDS_KM_PER_H = [70.0, 72.5, 75.0, 77.5, 80.0, 82.5, 85.0, 87.5, 90.0]
 FIG17_COUNTS = [1, 3, 6, 9, 12, 9, 6, 3, 1]
 
-PositiveFloat = Annotated[float, Field(gt=0)]
+#: the most passages a scenario may ask for (each takes seconds to minutes; `wear.scale` stands for more)
+MAX_PASSAGES = 1_000_000
+#: the most cells along the analysed rail (400 m in 0.8 mm cells; the paper's rail is 2 m)
+MAX_RAIL_CELLS = 500_000
 
 
 class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_default=True)
+    model_config = INPUT_MODEL_CONFIG
 
 
 class TrafficClass(_Model):
     speed_km_per_h: PositiveFloat
-    count: Annotated[int, Field(gt=0)]
+    count: Annotated[int, Field(gt=0, le=MAX_PASSAGES)]
 
 
 class Traffic(_Model):
@@ -68,7 +74,7 @@ class Traffic(_Model):
     preset: Optional[Literal["jin2005_fig17"]] = None
     classes: Optional[list[TrafficClass]] = None
     order: Literal["stated", "shuffled"] = "stated"
-    seed: int = 0
+    seed: Annotated[int, Field(ge=0, lt=2**63)] = 0
 
     @model_validator(mode="after")
     def _one_source(self):
@@ -76,7 +82,15 @@ class Traffic(_Model):
             raise ValueError("give exactly one of preset or classes")
         if self.classes is not None and len(self.classes) == 0:
             raise ValueError("classes must not be empty")
+        if self.classes is not None and sum(c.count for c in self.classes) > MAX_PASSAGES:
+            raise ValueError(f"the classes hold more than {MAX_PASSAGES} passages")
         return self
+
+    def distinct_speeds_m_per_s(self) -> set[float]:
+        """The speeds of the mix [m/s], each once."""
+        if self.preset == "jin2005_fig17":
+            return {kmh / 3.6 for kmh in FIG17_SPEEDS_KM_PER_H}
+        return {c.speed_km_per_h / 3.6 for c in self.classes}
 
     def speeds_m_per_s(self) -> list[float]:
         """One speed per passage of the mix, in order (shuffled with numpy's default_rng(seed))."""
@@ -107,6 +121,12 @@ class Speed(_Model):
             self.constant_m_per_s = 22.222
         return self
 
+    def distinct_m_per_s(self) -> set[float]:
+        """Every speed a passage may have [m/s], each once (without building the schedule)."""
+        if self.traffic is None:
+            return {float(self.constant_m_per_s)}
+        return self.traffic.distinct_speeds_m_per_s()
+
     def schedule(self, passages: int) -> list[float]:
         """The speed of each passage k = 1..passages [m/s]."""
         if self.traffic is None:
@@ -124,7 +144,7 @@ class Rail(_Model):
 
     wheel: Literal[1, 2] = 1
     analysed_length_m: PositiveFloat = 2.0
-    run_in_length_m: Annotated[float, Field(ge=0)] = 1.0
+    run_in_length_m: NonNegativeFloat = 1.0
     ends_seen_by_dynamics: Literal["smooth", "held"] = Field(
         "held",
         description="held (default): off the interior (run-in and the nx - 1 end cells the contact grid "
@@ -137,13 +157,13 @@ class Rail(_Model):
 class Contact(_Model):
     """The contact grid (Sec. 3.1), the material (Sec. 3.2), friction (Eq. 4) and the gap curvatures."""
 
-    elements_x: Annotated[int, Field(ge=3)] = 21
-    elements_y: Annotated[int, Field(ge=3)] = 21
-    element_length_m: PositiveFloat = 0.8e-3
-    element_width_m: PositiveFloat = 0.8e-3
-    friction: PositiveFloat = 0.3
+    elements_x: Annotated[int, Field(ge=3, le=MAX_CONTACT_ELEMENTS // 3)] = 21
+    elements_y: Annotated[int, Field(ge=3, le=MAX_CONTACT_ELEMENTS // 3)] = 21
+    element_length_m: ElementSizeM = 0.8e-3
+    element_width_m: ElementSizeM = 0.8e-3
+    friction: FrictionCoefficient = 0.3
     shear_modulus_Pa: PositiveFloat = 7.8125e10
-    poisson: Annotated[float, Field(gt=-1.0, lt=0.5)] = 0.3
+    poisson: PoissonRatio = 0.3
     wheel_radius_m: PositiveFloat = Field(0.42, description="longitudinal radius: A = 1/(2 r)")
     rail_crown_radius_m: PositiveFloat = Field(0.30, description="lateral radius: B = 1/(2 R)")
     solver: Literal["fast", "clarabel"] = "fast"
@@ -154,9 +174,9 @@ class Eq1Inputs(_Model):
 
     rolling_radius_m: Optional[PositiveFloat] = None
     nominal_radius_m: PositiveFloat = 0.42
-    yaw_deg: float = 0.1
-    roll_angle_deg: float = 0.0
-    contact_angle_deg: Optional[float] = None
+    yaw_deg: WheelsetAngleDeg = 0.1
+    roll_angle_deg: WheelsetAngleDeg = 0.0
+    contact_angle_deg: Optional[ContactAngleDeg] = None
     half_distance_l0_m: PositiveFloat = 0.75
     curve_radius_m: PositiveFloat = 600.0
 
@@ -165,11 +185,11 @@ class CreepageSettings(_Model):
     """Creepages: Eq. (2) for the chosen wheel by default; any component may be stated, or all computed
     from Eq. (1) inputs (`from_eq1`). `contact_angle_deg` (Eq. 5, P cos delta) defaults per wheel."""
 
-    longitudinal: Optional[float] = None
-    lateral: Optional[float] = None
-    spin_per_m: Optional[float] = None
+    longitudinal: Optional[CreepageRatio] = None
+    lateral: Optional[CreepageRatio] = None
+    spin_per_m: Optional[SpinPerM] = None
     from_eq1: Optional[Eq1Inputs] = None
-    contact_angle_deg: Optional[Annotated[float, Field(ge=0, lt=90)]] = None
+    contact_angle_deg: Optional[ContactAngleDeg] = None
 
     @model_validator(mode="after")
     def _no_mix(self):
@@ -191,15 +211,15 @@ class Wear(_Model):
 class PrescribedLoad(_Model):
     """Eq. (18): P = P0 [1 + amplitude_ratio sin(2 pi f t)] (the test rig of Sec. 3.4)."""
 
-    amplitude_ratio: Annotated[float, Field(ge=0)] = 0.05
-    frequency_Hz: Annotated[float, Field(ge=0)] = 550.0
+    amplitude_ratio: AmplitudeRatio = 0.05
+    frequency_Hz: NonNegativeFloat = 550.0
 
 
 class CreepageOscillation(_Model):
     """Eq. (19): lateral creepage eta0 [1 + amplitude_ratio sin(2 pi f t)]."""
 
-    amplitude_ratio: Annotated[float, Field(ge=0)] = 0.1
-    frequency_Hz: Annotated[float, Field(ge=0)] = 1740.0
+    amplitude_ratio: AmplitudeRatio = 0.1
+    frequency_Hz: NonNegativeFloat = 1740.0
 
 
 class Dynamics(_Model):
@@ -228,7 +248,7 @@ class Periodic(_Model):
     kind: Literal["periodic"]
     wavelength_m: PositiveFloat = 0.08192
     width_m: PositiveFloat = 0.028
-    amplitude_m: Annotated[float, Field(ge=0)] = 0.0005e-3
+    amplitude_m: NonNegativeFloat = 0.0005e-3
     start_m: float = 0.0
     lateral_origin: Literal["band_edge", "contact_centre"] = "band_edge"
 
@@ -239,9 +259,9 @@ class Roughness(_Model):
     halves the generator's period and leaves only multiples of 2 among its values."""
 
     kind: Literal["roughness"]
-    peak_to_valley_m: Annotated[float, Field(ge=0)] = 0.005e-3
-    seed: Annotated[int, Field(ge=1)] = 1
-    recycle_after: Annotated[int, Field(ge=1)] = 50000
+    peak_to_valley_m: NonNegativeFloat = 0.005e-3
+    seed: Annotated[int, Field(ge=1, lt=2**62)] = 1
+    recycle_after: Annotated[int, Field(ge=1, lt=2**62)] = 50000
 
     @field_validator("seed")
     @classmethod
@@ -295,7 +315,7 @@ class Scenario(_Model):
 
     name: Optional[str] = None
     description: str = ""
-    passages: Annotated[int, Field(gt=0)] = 1
+    passages: Annotated[int, Field(gt=0, le=MAX_PASSAGES)] = 1
     speed: Speed = Speed()
     rail: Rail = Rail()
     contact: Contact = Contact()
@@ -360,6 +380,28 @@ def check_consistency(scenario: Scenario) -> None:
     dx = scenario.contact.element_length_m
     dy = scenario.contact.element_width_m
     nx = scenario.contact.elements_x
+    ny = scenario.contact.elements_y
+    if nx * ny > MAX_CONTACT_ELEMENTS:
+        raise InputError("contact.elements_x", f"{nx} x {ny} elements are more than {MAX_CONTACT_ELEMENTS} "
+                                               f"(the influence matrix grows with their square)")
+    for key, length in (("analysed_length_m", scenario.rail.analysed_length_m),
+                        ("run_in_length_m", scenario.rail.run_in_length_m)):
+        if not length / dx <= MAX_RAIL_CELLS:
+            raise InputError(f"rail.{key}", f"{length:g} m is more than {MAX_RAIL_CELLS} elements of "
+                                            f"{dx:g} m (contact.element_length_m)")
+    require_memory("passages", 2 * 8.0 * scenario.passages * ny * scenario.n_rail_cells,
+                   f"reading back {scenario.passages} passages (surface and wear of {ny} x "
+                   f"{scenario.n_rail_cells} cells each)")
+    speeds = scenario.speed.distinct_m_per_s()
+    oscillations = [("dynamics.lateral_creepage_oscillation.frequency_Hz",
+                     scenario.dynamics.lateral_creepage_oscillation)]
+    if scenario.dynamics.model == "prescribed":
+        oscillations.append(("dynamics.prescribed_load.frequency_Hz", scenario.dynamics.prescribed_load))
+    for where, oscillation in oscillations:
+        if oscillation is not None and oscillation.frequency_Hz > min(speeds) / (2 * dx):
+            raise InputError(where, f"{oscillation.frequency_Hz:g} Hz is above half the rolling-step rate "
+                                    f"v / (2 dx) = {min(speeds) / (2 * dx):g} Hz at {min(speeds):g} m/s: "
+                                    f"the steps cannot resolve it")
     if scenario.n_rail_cells < nx:
         raise InputError(
             "rail.analysed_length_m",
@@ -390,7 +432,7 @@ def check_consistency(scenario: Scenario) -> None:
                     f"{item.pinned_pinned_wavelength_m:g} m is shorter than two elements ({2 * dx:g} m)",
                 )
             if item.pinned_pinned_frequency_Hz is not None:
-                for speed in set(scenario.speed.schedule(scenario.passages)):
+                for speed in sorted(speeds):
                     if speed / item.pinned_pinned_frequency_Hz < 2 * dx:
                         raise InputError(
                             f"{where}.pinned_pinned_frequency_Hz",
@@ -414,7 +456,7 @@ def scenario_from_dict(data: object, source: str = "", base_dir: Path | None = N
     try:
         scenario = Scenario.model_validate(data)
     except ValidationError as error:
-        raise from_validation_error(error, source) from None
+        raise from_validation_error(error, source, data) from None
     if base_dir is not None:
         scenario._base_dir = base_dir
     check_consistency(scenario)

@@ -93,6 +93,8 @@ def measured(path: Path, x: np.ndarray, ny: int, scale: float = 1.0, field: str 
         except Exception as error:  # noqa: BLE001 - any unreadable file is an input error
             raise InputError(field, f"cannot read {path.name} as NPY ({error})") from None
         data = np.asarray(data, dtype=float)
+        if not np.all(np.isfinite(data)):
+            raise InputError(field, f"{path.name} holds values that are not finite")
         if data.ndim == 1 and data.size == x.size:
             return scale * np.broadcast_to(data, (ny, x.size)).copy()
         if data.shape == (ny, x.size):
@@ -109,6 +111,8 @@ def measured(path: Path, x: np.ndarray, ny: int, scale: float = 1.0, field: str 
         raise InputError(field, f"CSV header must be x_m,depth_m or x_mm,depth_mm (got {','.join(header)})")
     if table.shape[1] != 2 or table.shape[0] < 2:
         raise InputError(field, "CSV needs two columns and at least two rows")
+    if not np.all(np.isfinite(table)):
+        raise InputError(field, f"{path.name} holds values that are not finite")
     xs = table[:, 0] * factors[header[0]]
     depth = table[:, 1] * factors[header[1]]
     if np.any(np.diff(xs) <= 0):

@@ -3,6 +3,8 @@
 The lock is an OS file lock (filelock: flock on POSIX), so it is released when the process ends, even
 when it is killed; a second `corrugate run` (fresh, --resume or --overwrite) on the same output is
 refused at once instead of both writing the same passages. Readers (`info`, `plot`) take no lock.
+The empty lock file stays after the run: removing it on release would let a writer that opened it just
+before lock a file that the next writer no longer sees.
 """
 
 from __future__ import annotations

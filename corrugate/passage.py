@@ -30,8 +30,12 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from .errors import InputError
+from .errors import PassageFailure
 from .wear import RailWork
+
+#: a load above this many times the static load is taken as a diverging integration: wheel-rail
+#: impacts at wheel flats and rail joints reach about 3 to 5 times the static load
+MAX_LOAD_OVER_STATIC = 20.0
 
 
 @dataclass
@@ -164,6 +168,16 @@ def passage_loads(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float
     return time[setup.run_in_steps:], load[setup.run_in_steps:], static
 
 
+def check_loads(load_N: np.ndarray, static_load_N: float, position_m: np.ndarray) -> None:
+    """PassageFailure at the first step whose load the dynamics cannot have meant: not finite, or above
+    MAX_LOAD_OVER_STATIC times the static load (the integration diverged)."""
+    bad = ~np.isfinite(load_N) | (np.abs(load_N) > MAX_LOAD_OVER_STATIC * static_load_N)
+    if bad.any():
+        s = int(np.argmax(bad))
+        raise PassageFailure(float(position_m[s]), f"the wheel-rail load is {load_N[s]:.4g} N (static "
+                             f"{static_load_N:.4g} N): the dynamics diverged")
+
+
 def run_passage(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float,
                 on_step: Optional[Callable[[int, int], None]] = None) -> PassageResult:
     """One passage over `surface` (ny, n_rail) [m]; returns its loads and wear (the surface is not changed).
@@ -178,7 +192,7 @@ def run_passage(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float,
 
 def _run_passage(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float,
                  on_step: Optional[Callable[[int, int], None]]) -> PassageResult:
-    from .contact import ContactAreaAtGridEdge, Creepage, TransientRolling
+    from .contact import ContactAreaAtGridEdge, Creepage, SolverDidNotConverge, TransientRolling
 
     grid = setup.grid
     nx = grid.nx
@@ -187,6 +201,7 @@ def _run_passage(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float,
     n_steps = contact_steps(n_rail, nx)
     time, load, static = passage_loads(setup, surface, speed_m_per_s)
     positions = contact_positions(n_rail, nx, dx)
+    check_loads(load, static, positions)
     work = RailWork(surface.shape)
     creep = np.zeros((n_steps, 2))
     total_work = 0.0
@@ -220,14 +235,18 @@ def _run_passage(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float,
                     in_contact = True
                 step = rolling.step(gap, normal_force[s], creepage=creepage)
             except ContactAreaAtGridEdge as error:
-                raise InputError(error.field, f"at x_P = {positions[s]:.4f} m, P = {load[s]:.0f} N: "
-                                 f"{error.problem}") from None
+                raise PassageFailure(float(positions[s]), f"P = {load[s]:.0f} N: {error.problem}") from None
+            except (SolverDidNotConverge, np.linalg.LinAlgError) as error:
+                raise PassageFailure(float(positions[s]), f"P = {load[s]:.0f} N: contact solver: {error}") from None
             work.add(step.frictional_work_density, s)
             total_work += step.frictional_power_W * dt
             creep[s, 0] = step.forces["Fx_N"]
             creep[s, 1] = step.forces["Fy_N"]
         if on_step is not None:
             on_step(n_steps, n_steps)
+        if not np.any(normal_force > 0.0):
+            raise PassageFailure(float(positions[0]), "the wheel leaves the rail at every step: no contact, "
+                                 "no wear (the load or the contact angle is wrong)")
     wear = work.work * setup.wear_depth_per_work
     return PassageResult(
         speed_m_per_s=float(speed_m_per_s), time_s=time, position_m=positions, load_N=load,

@@ -150,6 +150,9 @@ def plot_pattern(ax, results, passage=None, undulation=False, length_m=None, lev
         depth = depth - depth.mean(axis=1, keepdims=True)
     if length_m is not None:
         keep = x <= length_m
+        if keep.sum() < 2:
+            raise InputError("--length", f"{length_m:g} m shows fewer than two cells of the rail "
+                                         f"(the first interior cell is at {x[0]:g} m)")
         x, depth = x[keep], depth[:, keep]
     cs = ax.contourf(1e3 * x, 1e3 * y, 1e6 * depth, levels=levels, cmap="viridis")
     ax.figure.colorbar(cs, ax=ax, label="depth [µm]")  # short: a pattern panel is 2.4 inches tall
@@ -230,8 +233,11 @@ def save_figure(results_paths, kind: str, output_path, passages=None, max_freque
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from .bounds import require_positive_finite
     from .store import open_results
 
+    require_positive_finite("--max-frequency", max_frequency_Hz)
+    require_positive_finite("--length", length_m)
     if kind not in KINDS:
         raise InputError("kind", f"unknown figure {kind!r}; allowed: {', '.join(KINDS)}")
     output_path = Path(output_path)

@@ -25,7 +25,7 @@ from typing import Optional
 
 import numpy as np
 
-from .errors import InputError
+from .errors import InputError, PassageFailure
 
 
 class Progress:
@@ -81,18 +81,23 @@ class Prepared:
 def prepare(scenario, solver: Optional[str] = None, passages: Optional[int] = None) -> Prepared:
     """Validate what depends on other modules and build everything a run needs (no files written)."""
     from .contact import ContactGrid, Creepage, Material, make_solver, quadratic_gap
+    from .contact.solver import check_backend
     from .geometry import scenario_creepages
     from .irregularities import cell_centres, initial_surface, lateral_centres, track_flexibility
     from .passage import PassageSetup, contact_steps
     from .wear import depth_per_work
 
     if passages is not None:
-        if passages < 1:
-            raise InputError("--passages", f"must be at least 1 (got {passages})")
+        from .config import MAX_PASSAGES
+
+        if not 1 <= passages <= MAX_PASSAGES:
+            raise InputError("--passages", f"must be 1 to {MAX_PASSAGES} (got {passages})")
         scenario = scenario.model_copy(update={"passages": passages})
+        from .config import check_consistency
+
+        check_consistency(scenario)  # what depends on the number of passages (the memory to read them back)
     if solver is not None:
-        if solver not in ("fast", "clarabel"):
-            raise InputError("--solver", f"must be fast or clarabel (got {solver!r})")
+        check_backend(solver)
         scenario = scenario.model_copy(update={"contact": scenario.contact.model_copy(update={"solver": solver})})
     c = scenario.contact
     grid = ContactGrid(nx=c.elements_x, ny=c.elements_y, dx=c.element_length_m, dy=c.element_width_m)
@@ -117,17 +122,24 @@ def prepare(scenario, solver: Optional[str] = None, passages: Optional[int] = No
         except InputError as error:
             raise InputError(f"dynamics.{error.field}", error.problem) from None
         static = float(params.static_wheel_load_N)
+        check_dynamics_steps(scenario, params)
         span = scenario.rail.run_in_length_m + scenario.rail.analysed_length_m
         start = 0.5 * (params.rail_length_m - span) + scenario.rail.run_in_length_m
         pitch = params.sleeper_pitch_m
         first = params.first_sleeper_position_m
         offset = first + pitch * max(0, math.floor((start - first) / pitch))
-        if offset - scenario.rail.run_in_length_m < 0 or offset + scenario.rail.analysed_length_m > params.rail_length_m:
+        from .dynamics.passage import MIN_END_DISTANCE_M
+
+        margin = MIN_END_DISTANCE_M
+        if (offset - scenario.rail.run_in_length_m < margin
+                or offset + scenario.rail.analysed_length_m > params.rail_length_m - margin):
             raise InputError("rail.analysed_length_m",
                              f"run-in plus analysed length ({span:g} m) does not fit on the dynamics model's "
-                             f"rail ({params.rail_length_m:g} m)")
+                             f"rail ({params.rail_length_m:g} m, of which {margin:g} m at each end are kept free)")
     else:
-        static = float(d.static_wheel_load_N) if d.static_wheel_load_N is not None else 102900.0
+        from .config import PAPER_STATIC_WHEEL_LOAD_N
+
+        static = float(d.static_wheel_load_N) if d.static_wheel_load_N is not None else PAPER_STATIC_WHEEL_LOAD_N
     flexibility = None
     if params is not None and any(it.kind == "sleeper_flexibility" for it in scenario.irregularities):
         cache: dict = {}
@@ -156,6 +168,26 @@ def prepare(scenario, solver: Optional[str] = None, passages: Optional[int] = No
     return Prepared(scenario=scenario, setup=setup, initial_surface=surface, speeds=speeds,
                     x=cell_centres(n, c.element_length_m), y=lateral_centres(c.elements_y, c.element_width_m),
                     n_steps=contact_steps(n, c.elements_x))
+
+
+def check_dynamics_steps(scenario, params) -> None:
+    """What the track model needs of the scenario: memory for its matrices, and a rolling step that
+    Zhai's method can integrate at the lowest speed within its sub-step limit (corrugate.dynamics.zhai)."""
+    from .bounds import require_memory
+    from .dynamics.model import assemble
+    from .dynamics.zhai import substep_count
+
+    modes, sleepers = params.rail_mode_count, params.sleeper_count
+    ndof = 2 + modes + 2 * sleepers
+    key = "rail_mode_count" if modes >= 2 * sleepers else "sleeper_count"
+    require_memory(f"dynamics.overrides.{key}", 8.0 * (8 * ndof**2 + 2 * sleepers * modes),
+                   f"the track model's {ndof} degrees of freedom ({modes} rail modes, {sleepers} sleepers)")
+    speed = min(scenario.speed.distinct_m_per_s())
+    field = "speed.constant_m_per_s" if scenario.speed.traffic is None else "speed.traffic"
+    try:
+        substep_count(assemble(params), scenario.contact.element_length_m / speed)
+    except InputError as error:
+        raise InputError(field, f"at {speed:g} m/s the rolling step lasts too long: {error.problem}") from None
 
 
 def delta_load_spectrum(delta_load_N: np.ndarray, dt_s: float):
@@ -190,7 +222,8 @@ def check_output_path(output: Path) -> Path:
     return output
 
 
-def run(scenario, output: str | Path | None = None, **options) -> Path:
+def run(scenario, output: str | Path | None = None, *, passages: Optional[int] = None,
+        solver: Optional[str] = None, **options) -> Path:
     """Run a scenario into an HDF5 results file and return its path.
 
     `output` defaults to runs/<scenario name>.h5 (runs/ is created if needed). With resume=True the
@@ -209,12 +242,12 @@ def run(scenario, output: str | Path | None = None, **options) -> Path:
         runs.mkdir(exist_ok=True)
         output = runs / f"{scenario.name or 'scenario'}.h5"
     output = check_output_path(Path(output))
+    prepared = prepare(scenario, solver=solver, passages=passages)  # bad input refused before the lock
     with exclusive_output(output):
-        return _run_locked(scenario, output, **options)
+        return _run_locked(prepared, output, **options)
 
 
-def _run_locked(scenario, output: Path, *, passages: Optional[int] = None,
-                solver: Optional[str] = None, resume: bool = False, overwrite: bool = False,
+def _run_locked(prepared: Prepared, output: Path, *, resume: bool = False, overwrite: bool = False,
                 progress: Optional[Progress] = None, command_line: Optional[str] = None,
                 stop_after: Optional[int] = None) -> Path:
     from . import __version__
@@ -227,7 +260,6 @@ def _run_locked(scenario, output: Path, *, passages: Optional[int] = None,
         existing = [p for p in (output, part) if p.exists()]
         if existing and not overwrite:
             raise InputError("output", f"{existing[0]} exists; use --resume to continue it or --overwrite")
-    prepared = prepare(scenario, solver=solver, passages=passages)
     scenario = prepared.scenario
     setup = prepared.setup
     digest = scenario.sha256()
@@ -278,7 +310,12 @@ def _run_locked(scenario, output: Path, *, passages: Optional[int] = None,
         for k in range(first, last):
             speed = prepared.speeds[k]
             progress.passage_started(k, K, speed, prepared.n_steps)
-            result = run_passage(setup, surface, speed, on_step=progress.step)
+            try:
+                result = run_passage(setup, surface, speed, on_step=progress.step)
+            except PassageFailure as failure:
+                kept = (f"passages 1..{k} are kept in {part}, --resume continues after the cause is fixed"
+                        if k else "no passage was completed")
+                raise InputError(f"passage {k + 1}", f"{failure}; {kept}") from None
             surface = surface + result.wear_m
             dt = setup.step_m / speed
             freq, amp = delta_load_spectrum(result.delta_load_N, dt)

@@ -69,7 +69,7 @@ BAD = {
     "wear scale negative": ("wear: {scale: -5}\n", "wear.scale"),
     "not YAML": ("passages: [1, 2\n  rail: {{\n", "bad.yaml"),
     "not a mapping": ("- just\n- a list\n", "bad.yaml"),
-    "even roughness seed": ("irregularities:\n  - {kind: roughness, seed: 8}\n", "irregularities.0.roughness.seed"),
+    "even roughness seed": ("irregularities:\n  - {kind: roughness, seed: 8}\n", "irregularities.0.seed"),
 }
 
 

@@ -17,11 +17,11 @@ Sign conventions
 from .grid import ContactGrid, Creepage, Material
 from .influence import InfluenceKernels
 from .rolling import RollingStep, TransientRolling, quadratic_gap
-from .solution import ContactAreaAtGridEdge, NormalSolution, TangentialSolution, forces
+from .solution import ContactAreaAtGridEdge, NormalSolution, SolverDidNotConverge, TangentialSolution, forces
 from .solver import BACKENDS, ContactSolver, make_solver
 
 __all__ = [
     "BACKENDS", "ContactAreaAtGridEdge", "ContactGrid", "ContactSolver", "Creepage", "InfluenceKernels",
-    "Material", "NormalSolution", "RollingStep", "TangentialSolution", "TransientRolling", "forces",
-    "make_solver", "quadratic_gap",
+    "Material", "NormalSolution", "RollingStep", "SolverDidNotConverge", "TangentialSolution", "TransientRolling",
+    "forces", "make_solver", "quadratic_gap",
 ]

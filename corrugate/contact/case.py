@@ -12,9 +12,11 @@ from typing import Literal, Optional
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, Field, ValidationError, model_validator
 
 from ..atomic import atomic_output
+from ..bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, SPIN_LIMIT_PER_M, CreepageRatio,
+                      FrictionCoefficient, PoissonRatio, require_memory)
 from ..errors import InputError, from_validation_error
 from .grid import ContactGrid, Creepage, Material
 from .rolling import RollingStep, TransientRolling, quadratic_gap
@@ -25,19 +27,26 @@ MPA = 1e6
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = INPUT_MODEL_CONFIG
 
 
 class GridSpec(_Strict):
-    nx: int = Field(21, ge=1, description="elements along the rolling direction")
-    ny: int = Field(21, ge=1, description="elements across the rail")
-    dx_mm: float = Field(0.8, gt=0, description="element length along x [mm] (also the rolling step)")
-    dy_mm: float = Field(0.8, gt=0, description="element width along y [mm]")
+    nx: int = Field(21, ge=1, le=MAX_CONTACT_ELEMENTS, description="elements along the rolling direction")
+    ny: int = Field(21, ge=1, le=MAX_CONTACT_ELEMENTS, description="elements across the rail")
+    dx_mm: float = Field(0.8, ge=1e-3, le=50, description="element length along x [mm] (also the rolling step)")
+    dy_mm: float = Field(0.8, ge=1e-3, le=50, description="element width along y [mm]")
+
+    @model_validator(mode="after")
+    def _not_too_many(self):
+        if self.nx * self.ny > MAX_CONTACT_ELEMENTS:
+            raise ValueError(f"nx x ny = {self.nx * self.ny} elements are more than {MAX_CONTACT_ELEMENTS} "
+                             f"(the influence matrix grows with their square)")
+        return self
 
 
 class MaterialSpec(_Strict):
     shear_modulus_MPa: float = Field(78125.0, gt=0)
-    poisson: float = Field(0.3, gt=-1.0, lt=0.5)
+    poisson: PoissonRatio = 0.3
 
 
 class GapSpec(_Strict):
@@ -47,15 +56,15 @@ class GapSpec(_Strict):
 
 
 class CreepageSpec(_Strict):
-    longitudinal: float = 0.0
-    lateral: float = 0.0
-    spin_per_mm: float = 0.0
+    longitudinal: CreepageRatio = 0.0
+    lateral: CreepageRatio = 0.0
+    spin_per_mm: float = Field(0.0, ge=-SPIN_LIMIT_PER_M * MM, le=SPIN_LIMIT_PER_M * MM)
 
 
 class ContactCase(_Strict):
     grid: GridSpec = GridSpec()
     material: MaterialSpec = MaterialSpec()
-    friction: float = Field(0.3, gt=0)
+    friction: FrictionCoefficient = 0.3
     gap: GapSpec = GapSpec()
     normal_force_N: float = Field(..., gt=0)
     creepage: CreepageSpec = CreepageSpec()
@@ -68,6 +77,9 @@ class ContactCase(_Strict):
     def _steps_for_transient(self):
         if self.mode == "transient" and self.steps is None:
             raise ValueError("steps: required when mode is transient")
+        # pressure, stick and two tangential fields of every step are kept for the output
+        require_memory("steps", 8.0 * 6 * (self.steps or 1) * self.grid.nx * self.grid.ny,
+                       f"{self.steps} steps on {self.grid.nx} x {self.grid.ny} elements")
         return self
 
 
@@ -108,7 +120,7 @@ def load_case(path: Path) -> ContactCase:
     try:
         case = ContactCase.model_validate(raw)
     except ValidationError as error:
-        raise from_validation_error(error, str(path))
+        raise from_validation_error(error, str(path), raw) from None
     if case.gap.extra_mm is not None:
         extra = Path(case.gap.extra_mm)
         case.gap.extra_mm = str(extra if extra.is_absolute() else (path.parent / extra))
@@ -124,6 +136,8 @@ def _extra_gap(case: ContactCase, n_steps: int) -> np.ndarray:
         extra = np.load(case.gap.extra_mm) * MM
     except (OSError, ValueError) as error:
         raise InputError("gap.extra_mm", f"cannot read {case.gap.extra_mm} ({error})")
+    if not np.all(np.isfinite(extra)):
+        raise InputError("gap.extra_mm", f"{case.gap.extra_mm} holds values that are not finite")
     if extra.shape == shape:
         return np.broadcast_to(extra, (n_steps,) + shape)
     if extra.shape == (n_steps,) + shape:

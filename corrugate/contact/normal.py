@@ -17,7 +17,7 @@ from scipy.linalg.lapack import dpotrf, dpotrs
 
 from .cache import ContactSetCache
 from .grid import ContactGrid
-from .solution import NormalSolution
+from .solution import NormalSolution, SolverDidNotConverge
 
 MAX_ACTIVE_SET_ITERATIONS = 60
 
@@ -120,6 +120,8 @@ def polonsky_keer(A: np.ndarray, h: np.ndarray, force: float, area: float, grid:
         p *= force / (area * p.sum())
         if np.abs(p - p_old).sum() <= rtol * np.abs(p).sum():
             break
+    else:
+        raise SolverDidNotConverge(f"Polonsky-Keer normal solver did not converge in {max_iterations} iterations")
     contact = p > 0.0
     approach = float(np.mean((A @ p + h)[contact]))
     return NormalSolution(p.reshape(grid.shape), approach)

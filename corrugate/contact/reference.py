@@ -20,7 +20,7 @@ import cvxpy as cp
 import numpy as np
 
 from .influence import InfluenceKernels
-from .solution import NormalSolution, TangentialSolution
+from .solution import NormalSolution, SolverDidNotConverge, TangentialSolution
 
 # Tight gaps: the slip S = b + A p is a small residual in the slip zone, and the frictional work |S.p|
 # built from it needs the tractions to about 1e-9 of f pmax to agree with the fast solver within 1e-3.
@@ -33,7 +33,7 @@ def _solve(problem: cp.Problem, what: str) -> None:
         warnings.simplefilter("ignore", UserWarning)
         problem.solve(solver=cp.CLARABEL, **CLARABEL_SETTINGS)
     if problem.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE):
-        raise RuntimeError(f"Clarabel failed on the {what} problem: {problem.status}")
+        raise SolverDidNotConverge(f"Clarabel failed on the {what} problem: {problem.status}")
 
 
 class ClarabelNormalProblem:

@@ -21,6 +21,10 @@ class ContactAreaAtGridEdge(InputError):
         )
 
 
+class SolverDidNotConverge(RuntimeError):
+    """A contact solver stopped at its iteration limit without meeting its tolerance (one-line message)."""
+
+
 @dataclass
 class NormalSolution:
     """Pressure p_3 >= 0 [Pa] on the grid and the approach q [m] of Eq. (3)."""

@@ -17,7 +17,7 @@ from ..errors import InputError
 from .grid import ContactGrid, Material
 from .influence import InfluenceKernels
 from .normal import ActiveSetNormalSolver
-from .solution import ContactAreaAtGridEdge, NormalSolution, TangentialSolution
+from .solution import ContactAreaAtGridEdge, NormalSolution, SolverDidNotConverge, TangentialSolution
 from .tangential import GaussSeidelTangentialSolver
 
 BACKENDS = ("fast", "clarabel")
@@ -76,7 +76,7 @@ class ContactSolver(ABC):
             traction = solution.traction
             if change <= relative_tolerance * float(np.hypot(traction[0], traction[1]).max()):
                 return solution
-        raise RuntimeError("transient steps did not settle to steady rolling")
+        raise SolverDidNotConverge(f"transient steps did not settle to steady rolling in {max_steps} steps")
 
     @abstractmethod
     def _solve_normal(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
@@ -133,9 +133,14 @@ class ClarabelContactSolver(ContactSolver):
         return self._tangential.solve(bound, rigid_slip - previous_displacement)
 
 
+def check_backend(name: str, field: str = "--solver") -> None:
+    """InputError naming `field` unless `name` is one of BACKENDS."""
+    if name not in BACKENDS:
+        raise InputError(field, f"unknown backend {name!r}; choose one of {', '.join(BACKENDS)}")
+
+
 def make_solver(backend: str, grid: ContactGrid, material: Material, friction: float) -> ContactSolver:
     """The contact solver of the named backend: 'fast' (default) or 'clarabel' (reference)."""
     solvers = {"fast": FastContactSolver, "clarabel": ClarabelContactSolver}
-    if backend not in solvers:
-        raise InputError("solver", f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
+    check_backend(backend, field="solver")
     return solvers[backend](grid, material, friction)

@@ -27,7 +27,7 @@ from numba import njit
 
 from .cache import ContactSetCache
 from .influence import InfluenceKernels
-from .solution import TangentialSolution
+from .solution import SolverDidNotConverge, TangentialSolution
 
 
 @njit(cache=True)
@@ -330,7 +330,7 @@ class GaussSeidelTangentialSolver:
         sx, sy, stick, sweeps, converged = _gauss_seidel(B, bound, bx, by, px, py, self.relative_tolerance,
                                                          self.max_sweeps, self.anderson_memory)
         if not converged:
-            raise RuntimeError(f"tangential Gauss-Seidel did not converge in {sweeps} sweeps")
+            raise SolverDidNotConverge(f"tangential Gauss-Seidel did not converge in {sweeps} sweeps")
         self.last_sweeps = sweeps
         traction[0, iy, ix], traction[1, iy, ix] = px, py
         slip[0, iy, ix], slip[1, iy, ix] = np.where(stick, 0.0, sx), np.where(stick, 0.0, sy)

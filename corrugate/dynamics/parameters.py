@@ -28,7 +28,7 @@ from ..errors import InputError, from_validation_error
 class VehicleTrackParameters(BaseModel):
     """All inputs of the vertical model of Fig. 4 / Eqs. (11)-(17), SI units, per rail (one wheel)."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 
     # vehicle: a quarter car on one rail (Eqs. 11-12)
     car_body_mass_kg: float = Field(gt=0, description="Mc, sprung mass carried by the wheel")
@@ -123,4 +123,7 @@ def load_parameter_set(
     try:
         return VehicleTrackParameters(**values)
     except ValidationError as error:
+        key = error.errors()[0]["loc"][0] if error.errors()[0]["loc"] else None
+        if key in (overrides or {}):
+            raise InputError(f"overrides.{key}", from_validation_error(error).problem) from None
         raise from_validation_error(error, source=f"parameter set {name}") from None

@@ -109,7 +109,7 @@ def substep_count(model: AssembledModel, time_step_s: float) -> int:
             "time_step",
             f"{time_step_s:g} s is {worst:.3g} times the stability limit of Zhai's method "
             f"(omega_max = {omega.max():.4g} rad/s); it would need {count} sub-steps, more than "
-            f"{MAX_SUBSTEPS}: use a smaller rolling step or a lower speed",
+            f"{MAX_SUBSTEPS}: use a shorter time step (a smaller rolling step or a higher speed)",
         )
     return count
 

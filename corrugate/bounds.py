@@ -1,0 +1,68 @@
+"""Shared input bounds: the pydantic config every input model uses, annotated types for the physical
+ranges, and the memory check for inputs that size arrays.
+
+Every float of an input file must be finite (`INPUT_MODEL_CONFIG`: NaN and infinities are refused
+wherever a float is read, also inside unions and mappings); unknown keys are refused. New input
+models take `INPUT_MODEL_CONFIG` and the types below, so that each bound is stated once.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from typing import Annotated
+
+from pydantic import ConfigDict, Field
+
+from .errors import InputError
+
+INPUT_MODEL_CONFIG = ConfigDict(extra="forbid", validate_default=True, allow_inf_nan=False)
+
+PositiveFloat = Annotated[float, Field(gt=0)]
+NonNegativeFloat = Annotated[float, Field(ge=0)]
+
+#: a contact element's length or width [m]: the paper's is 0.8 mm; a contact patch is some 10 mm long
+ElementSizeM = Annotated[float, Field(ge=1e-6, le=0.05)]
+#: delta of Eqs. (1) and (5): P cos(delta) is the normal force, so delta stays below 90 deg; the steepest
+#: wheel flanges are about 70-75 deg.
+ContactAngleDeg = Annotated[float, Field(ge=0, le=80)]
+#: a wheelset's yaw or roll angle [deg]: a fraction of a degree in service; |angle| < 90 deg keeps Eq. (1) defined
+WheelsetAngleDeg = Annotated[float, Field(gt=-90, lt=90)]
+#: a creepage is a slip velocity over the rolling speed: beyond 1 the wheel slides more than it rolls
+CreepageRatio = Annotated[float, Field(ge=-1, le=1)]
+#: spin creepage [1/m]: sin(delta)/r0 + cos(delta)/R0 is below 1/r0, a few per metre for any real wheel
+SPIN_LIMIT_PER_M = 10.0
+SpinPerM = Annotated[float, Field(ge=-SPIN_LIMIT_PER_M, le=SPIN_LIMIT_PER_M)]
+#: Coulomb's coefficient of wheel-rail friction (Eq. 4): about 0.3 in service, below 1 even dry and clean
+FrictionCoefficient = Annotated[float, Field(gt=0, le=1)]
+#: Poisson's ratio of an isotropic elastic material
+PoissonRatio = Annotated[float, Field(gt=-1.0, lt=0.5)]
+#: the most contact elements: the fast solver keeps the (nx ny)^2 influence matrix and its factors
+MAX_CONTACT_ELEMENTS = 10_000
+#: a ratio of an oscillation to its mean (Eqs. 18, 19): 1 already takes the load or creepage to zero
+AmplitudeRatio = Annotated[float, Field(ge=0, le=1)]
+
+#: at most this share of the machine's physical memory for one array an input asks for
+MEMORY_SHARE = 0.5
+
+
+def physical_memory_bytes() -> int:
+    """The machine's physical memory (POSIX sysconf; 16 GiB assumed where it cannot be read)."""
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        return 16 * 2**30
+
+
+def require_memory(field: str, n_bytes: float, what: str) -> None:
+    """InputError naming `field` if `what` would need more than MEMORY_SHARE of the physical memory."""
+    limit = MEMORY_SHARE * physical_memory_bytes()
+    if not n_bytes <= limit:
+        raise InputError(field, f"{what} would need {n_bytes / 2**30:.3g} GiB of memory, more than "
+                                f"{limit / 2**30:.3g} GiB ({MEMORY_SHARE:.0%} of this machine's)")
+
+
+def require_positive_finite(field: str, value: float | None) -> None:
+    """InputError naming `field` (a command-line option) unless `value` is None or a positive finite number."""
+    if value is not None and not (math.isfinite(value) and value > 0):
+        raise InputError(field, f"must be a positive finite number (got {value!r})")

@@ -1,0 +1,1 @@
+contact: {element_length_m: 1e-310}

@@ -1,0 +1,1 @@
+dynamics: {model: prescribed, prescribed_load: {frequency_Hz: 1e308}}

@@ -1,0 +1,1 @@
+contact: {elements_x: 200, elements_y: 200}

@@ -1,0 +1,1 @@
+rail: {analysed_length_m: 1e308}

@@ -1,0 +1,1 @@
+rail: {analysed_length_m: 40}

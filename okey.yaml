@@ -1,0 +1,1 @@
+dynamics: {overrides: {nope: 1}}

@@ -1,0 +1,1 @@
+dynamics: {lateral_creepage_oscillation: {frequency_Hz: 20000}}

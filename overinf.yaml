@@ -1,0 +1,1 @@
+dynamics: {overrides: {pad_stiffness_N_per_m: .inf}}

@@ -1,0 +1,1 @@
+dynamics: {parameter_set: nope}

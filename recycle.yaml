@@ -1,0 +1,1 @@
+irregularities: [{kind: roughness, recycle_after: 1e21}]

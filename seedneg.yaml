@@ -1,0 +1,1 @@
+speed: {traffic: {preset: jin2005_fig17, order: shuffled, seed: -1}}

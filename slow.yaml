@@ -1,0 +1,1 @@
+speed: {constant_m_per_s: 0.001}

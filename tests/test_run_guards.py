@@ -1,0 +1,115 @@
+"""Run-time guards (issue 11): a passage that cannot be computed stops the run with one line naming the
+passage, the contact position and the cause (exit code 2); the passages completed before it stay in
+the file and --resume continues it to the same result as a run that never failed."""
+
+from __future__ import annotations
+
+import h5py
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import corrugate.dynamics
+from corrugate.cli import app
+from corrugate.contact import SolverDidNotConverge
+from corrugate.contact.grid import ContactGrid, Material
+from corrugate.contact.influence import InfluenceKernels
+from corrugate.contact.normal import polonsky_keer
+from corrugate.contact.rolling import quadratic_gap
+from corrugate.passage import contact_positions
+
+runner = CliRunner()
+
+# the rig of Sec. 3.4 (prescribed load): fast, and its load is a closed form to corrupt at a known step
+RIG = """\
+name: rig
+passages: 3
+rail: {analysed_length_m: 0.03, run_in_length_m: 0.0}
+dynamics: {model: prescribed}
+"""
+BAD_STEP = 7
+
+
+def _corrupt_second_passage(monkeypatch, value):
+    """Eq. (18) as shipped, except that in passage 2 the load at BAD_STEP is `value`."""
+    original = corrugate.dynamics.prescribed_load
+    calls = []
+
+    def load(time_s, *args, **kwargs):
+        calls.append(1)
+        p = np.array(original(time_s, *args, **kwargs), dtype=float)
+        if len(calls) == 2:
+            p[BAD_STEP] = value
+        return p
+
+    monkeypatch.setattr(corrugate.dynamics, "prescribed_load", load)
+
+
+def _run(scenario, out, *extra):
+    return runner.invoke(app, ["run", str(scenario), "-o", str(out), "--no-progress", *extra])
+
+
+@pytest.mark.parametrize("value", [np.nan, np.inf, 1e9])
+def test_a_diverged_load_stops_the_run_at_its_passage_and_position_and_resume_completes_it(tmp_path, monkeypatch,
+                                                                                           value):
+    scenario = tmp_path / "rig.yaml"
+    scenario.write_text(RIG)
+    reference = tmp_path / "reference.h5"
+    assert _run(scenario, reference).exit_code == 0
+
+    out = tmp_path / "rig.h5"
+    with monkeypatch.context() as patch:
+        _corrupt_second_passage(patch, value)
+        failed = _run(scenario, out)
+    assert failed.exit_code == 2
+    lines = failed.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in failed.stderr, failed.stderr
+    # x_P of the corrupted step, as the passage module places the contact (independent of the message code)
+    n_rail = int(round(0.03 / 0.8e-3))
+    x_bad = contact_positions(n_rail, 21, 0.8e-3)[BAD_STEP]
+    assert lines[0].startswith("error: passage 2: ") and f"x_P = {x_bad:.4f} m" in lines[0]
+    assert "diverged" in lines[0] and "passages 1..1 are kept" in lines[0]
+    assert not out.exists()
+    with h5py.File(tmp_path / "rig.h5.partial", "r") as f:
+        assert list(f["passage_complete"][...]) == [1, 0, 0]
+
+    resumed = _run(scenario, out, "--resume")
+    assert resumed.exit_code == 0, resumed.stderr
+    with h5py.File(out, "r") as f, h5py.File(reference, "r") as g:
+        # the same arithmetic in the same order: the resumed run equals the one that never failed exactly
+        np.testing.assert_array_equal(f["surface_depth_m"][...], g["surface_depth_m"][...])
+        np.testing.assert_array_equal(f["load_N"][...], g["load_N"][...])
+
+
+def test_solver_non_convergence_in_the_first_passage_stops_the_run_and_leaves_no_file(tmp_path, monkeypatch):
+    from corrugate.contact.tangential import GaussSeidelTangentialSolver
+
+    original = GaussSeidelTangentialSolver.__init__
+
+    def one_sweep(self, *args, **kwargs):
+        original(self, *args, **kwargs)
+        self.max_sweeps = 1  # no contact problem of the paper converges in one Gauss-Seidel sweep
+
+    monkeypatch.setattr(GaussSeidelTangentialSolver, "__init__", one_sweep)
+    scenario = tmp_path / "rig.yaml"
+    scenario.write_text(RIG)
+    result = _run(scenario, tmp_path / "rig.h5")
+    assert result.exit_code == 2
+    lines = result.stderr.strip().splitlines()
+    x_first = contact_positions(int(round(0.03 / 0.8e-3)), 21, 0.8e-3)[0]
+    assert len(lines) == 1 and lines[0].startswith("error: passage 1: ") and f"x_P = {x_first:.4f} m" in lines[0]
+    assert "did not converge" in lines[0] and "no passage was completed" in lines[0]
+    # only the (empty) lock file stays: removing it on release would let two writers lock different files
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".rig.h5.lock", "rig.yaml"]
+
+
+def test_polonsky_keer_flags_an_unconverged_solution():
+    """Hertz's case on the paper's grid: far from converged after 2 iterations, converged within the default limit."""
+    grid = ContactGrid(21, 21, 0.8e-3, 0.8e-3)
+    A = InfluenceKernels.build(grid, Material(7.8125e10, 0.3)).normal_matrix
+    h = quadratic_gap(grid, 1 / (2 * 0.42), 1 / (2 * 0.3)).reshape(-1)
+    with pytest.raises(SolverDidNotConverge):
+        polonsky_keer(A, h, 1.0e5, grid.element_area, grid, max_iterations=2)
+    solution = polonsky_keer(A, h, 1.0e5, grid.element_area, grid)
+    # the total force is the one asked for (1e-9 relative: round-off of the sum over 441 elements)
+    assert abs(solution.pressure.sum() * grid.element_area - 1.0e5) <= 1e-9 * 1.0e5
