@@ -178,6 +178,26 @@ def plot(
 
 
 @app.command()
+@reports_input_errors
+def export(
+    results: Path = typer.Argument(..., help="Results file written by `corrugate run`."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", help="CSV file (default: standard output)."),
+    what: str = typer.Option("metrics", "--what", help="metrics (a row per passage), surface (the centre-line "
+                             "surface per passage) or load (the load history)."),
+    passages: Optional[str] = typer.Option(None, "--passages", help="Comma-separated passages (default: all; "
+                                           "0 = the initial surface, for surface)."),
+):
+    """Write per-passage metrics, the centre-line surface or the load history as CSV."""
+    from .export import export_csv, write_csv
+
+    text = export_csv(results, what, _passage_list(passages))
+    if output is None:
+        typer.echo(text, nl=False)
+    else:
+        typer.echo(f"wrote {write_csv(text, output)}", err=True)
+
+
+@app.command()
 def schema():
     """Print the JSON Schema of scenario files (for editor completion)."""
     import json
