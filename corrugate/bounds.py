@@ -35,6 +35,12 @@ SPIN_LIMIT_PER_M = 10.0
 SpinPerM = Annotated[float, Field(ge=-SPIN_LIMIT_PER_M, le=SPIN_LIMIT_PER_M)]
 #: Coulomb's coefficient of wheel-rail friction (Eq. 4): about 0.3 in service, below 1 even dry and clean
 FrictionCoefficient = Annotated[float, Field(gt=0, le=1)]
+#: the shear modulus of an elastic wheel or rail material [Pa]: steel 80 GPa; polymers to diamond
+SHEAR_MODULUS_RANGE_PA = (1e6, 1e12)
+ShearModulusPa = Annotated[float, Field(ge=SHEAR_MODULUS_RANGE_PA[0], le=SHEAR_MODULUS_RANGE_PA[1])]
+#: a principal radius of a wheel or rail surface [m]: 1 mm (a sharp gauge corner) to 1 km (a flat crown)
+RADIUS_RANGE_M = (1e-3, 1e3)
+RadiusM = Annotated[float, Field(ge=RADIUS_RANGE_M[0], le=RADIUS_RANGE_M[1])]
 #: Poisson's ratio of an isotropic elastic material
 PoissonRatio = Annotated[float, Field(gt=-1.0, lt=0.5)]
 #: the most contact elements: the fast solver keeps the (nx ny)^2 influence matrix and its factors

@@ -27,8 +27,8 @@ from typing import Annotated, Literal, Optional, Union
 from pydantic import BaseModel, Field, ValidationError, field_validator, model_validator
 
 from .bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, AmplitudeRatio, ContactAngleDeg, CreepageRatio,
-                     ElementSizeM, FrictionCoefficient, NonNegativeFloat, PoissonRatio, PositiveFloat, SpinPerM,
-                     WheelsetAngleDeg, require_memory)
+                     ElementSizeM, FrictionCoefficient, NonNegativeFloat, PoissonRatio, PositiveFloat, RadiusM,
+                     ShearModulusPa, SpinPerM, WheelsetAngleDeg, require_memory)
 from .errors import InputError, from_validation_error
 
 #: Eq. (2): creepages of wheel 1 and wheel 2 (spin converted from 1/mm to 1/m).
@@ -162,10 +162,10 @@ class Contact(_Model):
     element_length_m: ElementSizeM = 0.8e-3
     element_width_m: ElementSizeM = 0.8e-3
     friction: FrictionCoefficient = 0.3
-    shear_modulus_Pa: PositiveFloat = 7.8125e10
+    shear_modulus_Pa: ShearModulusPa = 7.8125e10
     poisson: PoissonRatio = 0.3
-    wheel_radius_m: PositiveFloat = Field(0.42, description="longitudinal radius: A = 1/(2 r)")
-    rail_crown_radius_m: PositiveFloat = Field(0.30, description="lateral radius: B = 1/(2 R)")
+    wheel_radius_m: RadiusM = Field(0.42, description="longitudinal radius: A = 1/(2 r)")
+    rail_crown_radius_m: RadiusM = Field(0.30, description="lateral radius: B = 1/(2 R)")
     solver: Literal["fast", "clarabel"] = "fast"
 
 

@@ -15,15 +15,18 @@ import yaml
 from pydantic import BaseModel, Field, ValidationError, model_validator
 
 from ..atomic import atomic_output
-from ..bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, SPIN_LIMIT_PER_M, CreepageRatio,
-                      FrictionCoefficient, PoissonRatio, require_memory)
+from ..bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, RADIUS_RANGE_M, SHEAR_MODULUS_RANGE_PA,
+                      SPIN_LIMIT_PER_M, CreepageRatio, FrictionCoefficient, PoissonRatio, require_memory)
 from ..errors import InputError, from_validation_error
 from .grid import ContactGrid, Creepage, Material
 from .rolling import RollingStep, TransientRolling, quadratic_gap
+from .solution import SolverDidNotConverge
 from .solver import make_solver
 
 MM = 1e-3
 MPA = 1e6
+#: A or B of the gap for the smallest radius a surface may have (corrugate.bounds.RADIUS_RANGE_M)
+MAX_CURVATURE_PER_MM = 1.0 / (2 * RADIUS_RANGE_M[0] / MM)
 
 
 class _Strict(BaseModel):
@@ -45,13 +48,14 @@ class GridSpec(_Strict):
 
 
 class MaterialSpec(_Strict):
-    shear_modulus_MPa: float = Field(78125.0, gt=0)
+    shear_modulus_MPa: float = Field(78125.0, ge=SHEAR_MODULUS_RANGE_PA[0] / MPA, le=SHEAR_MODULUS_RANGE_PA[1] / MPA)
     poisson: PoissonRatio = 0.3
 
 
 class GapSpec(_Strict):
-    A_per_mm: float = Field(1.0 / (2 * 420.0), ge=0, description="h = A x^2 + B y^2: 1/(2 R_x)")
-    B_per_mm: float = Field(1.0 / (2 * 300.0), ge=0, description="1/(2 R_y)")
+    A_per_mm: float = Field(1.0 / (2 * 420.0), ge=0, le=MAX_CURVATURE_PER_MM,
+                            description="h = A x^2 + B y^2: 1/(2 R_x)")
+    B_per_mm: float = Field(1.0 / (2 * 300.0), ge=0, le=MAX_CURVATURE_PER_MM, description="1/(2 R_y)")
     extra_mm: Optional[str] = Field(None, description=".npy file: extra gap, (ny, nx) or (steps, ny, nx) [mm]")
 
 
@@ -146,7 +150,15 @@ def _extra_gap(case: ContactCase, n_steps: int) -> np.ndarray:
 
 
 def run_case(case: ContactCase, solver: str = "fast", output_path: Path | None = None) -> CaseResult:
-    """Solve the case; check the output location first so that nothing is computed in vain."""
+    """Solve the case; check the output location first so that nothing is computed in vain. A solver
+    that does not converge is reported as one line (InputError "contact solver")."""
+    try:
+        return _solve_case(case, solver, output_path)
+    except (SolverDidNotConverge, np.linalg.LinAlgError) as error:
+        raise InputError("contact solver", str(error)) from None
+
+
+def _solve_case(case: ContactCase, solver: str, output_path: Path | None) -> CaseResult:
     if output_path is not None and not Path(output_path).resolve().parent.is_dir():
         raise InputError("--output", f"directory {Path(output_path).parent} does not exist")
     g = case.grid

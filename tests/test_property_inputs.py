@@ -1,0 +1,239 @@
+"""Property tests (hypothesis) over the scenario and contact-case schemas and the CLI options (issue 11):
+any input either runs with finite results or exits 2 with one line and leaves no file.
+
+Each example starts from a small valid input and replaces one to three fields with values drawn from
+the whole range a file can hold (NaN, infinities, huge and tiny numbers, negative counts, text, null).
+The example budgets are fixed (and derandomized, so that CI tries the same inputs every time) to keep
+the suite fast; run with `--hypothesis-show-statistics` to see how many inputs each test tried.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+
+import h5py
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, event, given, settings
+from hypothesis import strategies as st
+from typer.testing import CliRunner
+
+from corrugate.cli import app
+
+runner = CliRunner()
+
+def budget(examples: int) -> settings:
+    """A fixed example budget, derandomized, without a database, no per-example deadline."""
+    return settings(max_examples=examples, deadline=None, derandomize=True, database=None,
+                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+
+#: any value a YAML or JSON file can hold for a scalar field
+WILD = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from([0.0, -0.0, 1e-310, 1e-12, 1e308, -1.0, 0.5, 1.0, 2.0, 3.0, 95.0, 1e21]),
+    st.integers(min_value=-2**70, max_value=2**70),
+    st.text(max_size=5),
+    st.booleans(),
+    st.none(),
+)
+
+# a small valid scenario: 3 cm of rail, the rig's prescribed load, a periodic irregularity
+SCENARIO = {
+    "passages": 1,
+    "rail": {"analysed_length_m": 0.03, "run_in_length_m": 0.0},
+    "dynamics": {"model": "prescribed"},
+    "irregularities": [{"kind": "periodic", "wavelength_m": 0.01, "amplitude_m": 1e-6}],
+}
+SCENARIO_FIELDS = [
+    "passages", "speed.constant_m_per_s", "rail.wheel", "rail.analysed_length_m", "rail.run_in_length_m",
+    "contact.elements_x", "contact.elements_y", "contact.element_length_m", "contact.element_width_m",
+    "contact.friction", "contact.shear_modulus_Pa", "contact.poisson", "contact.wheel_radius_m",
+    "contact.rail_crown_radius_m", "creepage.longitudinal", "creepage.lateral", "creepage.spin_per_m",
+    "creepage.contact_angle_deg", "wear.coefficient_kg_per_N_m", "wear.density_kg_per_m3", "wear.scale",
+    "dynamics.static_wheel_load_N", "dynamics.prescribed_load.amplitude_ratio",
+    "dynamics.prescribed_load.frequency_Hz", "dynamics.lateral_creepage_oscillation.frequency_Hz",
+    "dynamics.lateral_creepage_oscillation.amplitude_ratio", "irregularities.0.wavelength_m",
+    "irregularities.0.width_m", "irregularities.0.amplitude_m", "irregularities.0.start_m",
+]
+
+CASE = {"grid": {"nx": 11, "ny": 11, "dx_mm": 1.6, "dy_mm": 1.6}, "normal_force_N": 1.0e5,
+        "creepage": {"longitudinal": -0.002541, "lateral": -0.001742, "spin_per_mm": -0.000124}}
+CASE_FIELDS = ["grid.nx", "grid.ny", "grid.dx_mm", "grid.dy_mm", "material.shear_modulus_MPa", "material.poisson",
+               "friction", "gap.A_per_mm", "gap.B_per_mm", "normal_force_N", "creepage.longitudinal",
+               "creepage.lateral", "creepage.spin_per_mm", "speed_m_per_s", "mode", "steps"]
+
+
+def _with(base: dict, changes: dict) -> dict:
+    data = copy.deepcopy(base)
+    for path, value in changes.items():
+        here = data
+        *parents, leaf = path.split(".")
+        for key in parents:
+            key = int(key) if key.isdigit() else key
+            if isinstance(here, dict):
+                here = here.setdefault(key, {})
+            else:
+                here = here[key]
+        here[int(leaf) if leaf.isdigit() else leaf] = value
+    return data
+
+
+def _value_at(data: dict, path: str):
+    here = data
+    for key in path.split("."):
+        here = here[int(key)] if isinstance(here, list) else here.get(key) if isinstance(here, dict) else None
+    return here
+
+
+def _changes(fields, base: dict, fallback: dict):
+    """One or two fields changed: scaled by 10^u (u in [-1, 1]) from their valid value, so that many
+    examples pass validation and run, or set to any value a file can hold."""
+    change = st.one_of(st.floats(min_value=-1.0, max_value=1.0).map(lambda u: ("scale", u)),
+                       WILD.map(lambda v: ("set", v)))
+
+    def apply(drawn: dict) -> dict:
+        out = {}
+        for path, (how, value) in drawn.items():
+            if how == "set":
+                out[path] = value
+                continue
+            valid = _value_at(base, path)
+            valid = fallback.get(path, 1.0) if valid is None or isinstance(valid, str) else valid
+            scaled = valid * 10.0**value
+            out[path] = max(1, round(scaled)) if isinstance(valid, int) and not isinstance(valid, bool) else scaled
+        return out
+
+    return st.dictionaries(st.sampled_from(fields), change, min_size=1, max_size=2).map(apply)
+
+
+def _scenario_defaults() -> dict:
+    from corrugate.config import scenario_from_dict
+
+    return scenario_from_dict(SCENARIO).canonical()
+
+
+SCENARIO_FALLBACK = {"creepage.longitudinal": -0.002541, "creepage.lateral": -0.001742,
+                     "creepage.spin_per_m": -0.124, "creepage.contact_angle_deg": 3.03,
+                     "dynamics.static_wheel_load_N": 1.0e5, "dynamics.lateral_creepage_oscillation.frequency_Hz": 1740.0,
+                     "dynamics.lateral_creepage_oscillation.amplitude_ratio": 0.1}
+
+
+def _case_defaults() -> dict:
+    from corrugate.contact.case import ContactCase
+
+    return ContactCase.model_validate(CASE).model_dump(mode="json")
+
+
+def _write(path, data) -> None:
+    # JSON is YAML: NaN and infinities go in as YAML's .nan/.inf would (Python's json writes NaN, Infinity)
+    path.write_text(json.dumps(data))
+
+
+def _refused_in_one_line(result) -> None:
+    assert result.exit_code == 2, f"exit {result.exit_code}: {result.stdout}{result.stderr}{result.exception!r}"
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and "Traceback" not in result.stderr, result.stderr
+
+
+def _finite_results(path) -> None:
+    with h5py.File(path, "r") as f:
+        for name in ("surface_depth_m", "wear_depth_m", "load_N", "creep_force_N", "delta_load_spectrum_N",
+                     "frictional_work_J"):
+            assert np.all(np.isfinite(f[name][...])), name
+        assert np.all(f["wear_depth_m"][...] >= 0.0), "wear only removes material"
+
+
+@budget(100)
+@given(changes=_changes(SCENARIO_FIELDS, _scenario_defaults(), SCENARIO_FALLBACK))
+def test_any_scenario_runs_with_finite_results_or_is_refused_in_one_line(tmp_path_factory, changes):
+    folder = tmp_path_factory.mktemp("scenario")
+    scenario = folder / "s.yaml"
+    _write(scenario, _with(SCENARIO, changes))
+    checked = runner.invoke(app, ["validate", str(scenario)])
+    out = folder / "out"
+    out.mkdir()
+    if checked.exit_code != 0:
+        _refused_in_one_line(checked)
+        event("refused by validate and run")
+        ran = runner.invoke(app, ["run", str(scenario), "-o", str(out / "r.h5"), "--no-progress"])
+        _refused_in_one_line(ran)  # validate and run agree
+        assert list(out.iterdir()) == []
+        return
+    assert checked.stdout.startswith("ok: ")
+    from corrugate.config import load_scenario
+
+    model = load_scenario(scenario)
+    if model.passages * (model.n_rail_cells + model.rail.run_in_length_m / model.contact.element_length_m) > 400:
+        event("valid, too long to run here")
+        return  # valid but too long to run in a unit test; validate = prepare has built it
+    ran = runner.invoke(app, ["run", str(scenario), "-o", str(out / "r.h5"), "--no-progress"])
+    if ran.exit_code == 0:
+        event("ran")
+        _finite_results(out / "r.h5")
+    else:  # a run-time guard: the contact solver or the dynamics could not go on
+        _refused_in_one_line(ran)
+        event("stopped by a run-time guard")
+        assert "passage 1: " in ran.stderr and sorted(p.name for p in out.iterdir()) == [".r.h5.lock"]
+
+
+@budget(100)
+@given(changes=_changes(CASE_FIELDS, _case_defaults(), {"steps": 3}))
+def test_any_contact_case_solves_to_finite_numbers_or_is_refused_in_one_line(tmp_path_factory, changes):
+    folder = tmp_path_factory.mktemp("case")
+    case = folder / "case.yaml"
+    _write(case, _with(CASE, changes))
+    result = runner.invoke(app, ["contact", str(case), "--json", "-o", str(folder / "c.h5")])
+    if result.exit_code != 0:
+        _refused_in_one_line(result)
+        event("refused")
+        assert sorted(p.name for p in folder.iterdir()) == ["case.yaml"]
+        return
+    event("solved")
+    summary = json.loads(result.stdout)
+    assert all(np.isfinite(v) for v in summary.values() if isinstance(v, float)), summary
+    with h5py.File(folder / "c.h5", "r") as f:
+        assert all(np.all(np.isfinite(f[name][...])) for name in ("pressure", "traction", "slip"))
+
+
+@pytest.fixture(scope="module")
+def tiny_results(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("options")
+    scenario = folder / "s.yaml"
+    _write(scenario, _with(SCENARIO, {"passages": 2}))
+    out = folder / "r.h5"
+    assert runner.invoke(app, ["run", str(scenario), "-o", str(out), "--no-progress"]).exit_code == 0
+    return out
+
+
+OPTION_TEXT = st.one_of(st.text(max_size=8), st.sampled_from(["0", "-1", "nan", "inf", "-inf", "1e308", "1e-310",
+                                                              "3", "1,2", "0,1,2", "2,,1", "99999999999999999999"]))
+
+
+@budget(60)
+@given(kind=st.sampled_from(["spectrum", "load", "depth", "pattern", "evolution", "speeds", "flexibility", "x"]),
+       options=st.dictionaries(st.sampled_from(["--length", "--max-frequency", "--passages"]), OPTION_TEXT,
+                               max_size=3))
+def test_any_plot_options_draw_or_are_refused_in_one_line(tiny_results, tmp_path_factory, kind, options):
+    out = tmp_path_factory.mktemp("plot") / "figure.png"
+    args = [str(tiny_results), kind, "-o", str(out)] + [part for item in options.items() for part in item]
+    result = runner.invoke(app, ["plot", *args])
+    if result.exit_code == 0:
+        assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    elif result.exit_code == 2 and "Usage:" in result.stderr:
+        pass  # typer refused an option value that is not a number (its own usage message, exit 2)
+    else:
+        _refused_in_one_line(result)
+        assert not out.exists()
+
+
+@budget(40)
+@given(what=st.sampled_from(["metrics", "surface", "load", "spectrum"]), passages=st.one_of(st.none(), OPTION_TEXT))
+def test_any_export_options_write_csv_or_are_refused_in_one_line(tiny_results, what, passages):
+    args = ["export", str(tiny_results), "--what", what] + ([] if passages is None else ["--passages", passages])
+    result = runner.invoke(app, args)
+    if result.exit_code == 0:
+        lines = result.stdout.strip().splitlines()
+        assert len(lines) >= 2 and all(len(line.split(",")) == len(lines[0].split(",")) for line in lines)
+    else:
+        _refused_in_one_line(result)
