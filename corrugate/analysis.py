@@ -25,6 +25,14 @@ import numpy as np
 from .passage import centre_line
 
 
+def elements_x(results) -> int:
+    """nx of the contact grid a results file was made with (older files without the attribute: the
+    scenario default)."""
+    from .config import Contact
+
+    return int(results.attrs.get("elements_x", Contact.model_fields["elements_x"].default))
+
+
 def interior_slice(n_rail: int, nx: int) -> slice:
     """Cells passed by all nx elements of the contact grid."""
     if n_rail - nx < nx - 1:
@@ -133,7 +141,7 @@ def sleeper_positions_m(results) -> np.ndarray:
 def drift_series_m(results) -> np.ndarray | None:
     """Drift of the surface after each passage from the initial surface [m] (max lag: half the initial
     dominant wavelength), or None for an initial surface without undulation."""
-    nx = int(results.attrs.get("elements_x", 21))
+    nx = elements_x(results)
     dx = float(results.x_m[1] - results.x_m[0])
     wavelength = dominant_wavelength_m(results.initial_surface_depth_m, nx, dx)
     if wavelength is None:
@@ -179,7 +187,7 @@ def sleeper_span_profile(results, x_m: np.ndarray, values: np.ndarray, bins: int
     params = file_dynamics_parameters(results)
     if params is None:
         raise ValueError("the file has no track model")
-    nx = int(results.attrs.get("elements_x", 21))
+    nx = elements_x(results)
     dx = float(results.x_m[1] - results.x_m[0])
     x = np.asarray(x_m, dtype=float)
     v = np.asarray(values, dtype=float)

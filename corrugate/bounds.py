@@ -21,6 +21,9 @@ INPUT_MODEL_CONFIG = ConfigDict(extra="forbid", validate_default=True, allow_inf
 PositiveFloat = Annotated[float, Field(gt=0)]
 NonNegativeFloat = Annotated[float, Field(ge=0)]
 
+#: a rolling speed [m/s]: the rail speed record is 160 m/s (574.8 km/h)
+MAX_SPEED_M_PER_S = 200.0
+SpeedMPerS = Annotated[float, Field(gt=0, le=MAX_SPEED_M_PER_S)]
 #: a contact element's length or width [m]: the paper's is 0.8 mm; a contact patch is some 10 mm long
 ElementSizeM = Annotated[float, Field(ge=1e-6, le=0.05)]
 #: delta of Eqs. (1) and (5): P cos(delta) is the normal force, so delta stays below 90 deg; the steepest

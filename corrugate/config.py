@@ -26,9 +26,9 @@ from typing import Annotated, Literal, Optional, Union
 
 from pydantic import BaseModel, Field, ValidationError, field_validator, model_validator
 
-from .bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, AmplitudeRatio, ContactAngleDeg, CreepageRatio,
-                     ElementSizeM, FrictionCoefficient, NonNegativeFloat, PoissonRatio, PositiveFloat, RadiusM,
-                     ShearModulusPa, SpinPerM, WheelsetAngleDeg, require_memory)
+from .bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, MAX_SPEED_M_PER_S, AmplitudeRatio, ContactAngleDeg,
+                     CreepageRatio, ElementSizeM, FrictionCoefficient, NonNegativeFloat, PoissonRatio, PositiveFloat,
+                     RadiusM, ShearModulusPa, SpeedMPerS, SpinPerM, WheelsetAngleDeg, require_memory)
 from .errors import InputError, from_validation_error
 
 #: Eq. (2): creepages of wheel 1 and wheel 2 (spin converted from 1/mm to 1/m).
@@ -60,7 +60,7 @@ class _Model(BaseModel):
 
 
 class TrafficClass(_Model):
-    speed_km_per_h: PositiveFloat
+    speed_km_per_h: Annotated[float, Field(gt=0, le=3.6 * MAX_SPEED_M_PER_S)]
     count: Annotated[int, Field(gt=0, le=MAX_PASSAGES)]
 
 
@@ -110,7 +110,7 @@ class Traffic(_Model):
 class Speed(_Model):
     """Constant speed (default 22.222 m/s, 80 km/h) or a traffic mix."""
 
-    constant_m_per_s: Optional[PositiveFloat] = None
+    constant_m_per_s: Optional[SpeedMPerS] = None
     traffic: Optional[Traffic] = None
 
     @model_validator(mode="after")
@@ -197,6 +197,8 @@ class CreepageSettings(_Model):
             v is not None for v in (self.longitudinal, self.lateral, self.spin_per_m)
         ):
             raise ValueError("give creepage components or from_eq1, not both")
+        if self.from_eq1 is not None and None not in (self.contact_angle_deg, self.from_eq1.contact_angle_deg):
+            raise ValueError("give the contact angle once: contact_angle_deg or from_eq1.contact_angle_deg")
         return self
 
 
@@ -334,6 +336,7 @@ class Scenario(_Model):
         return int(round(self.rail.analysed_length_m / self.contact.element_length_m))
 
     def contact_angle_rad(self) -> float:
+        """delta of Eqs. (1) and (5): as stated (creepage or from_eq1), else the paper's for the wheel."""
         deg = self.creepage.contact_angle_deg
         if deg is None and self.creepage.from_eq1 is not None:
             deg = self.creepage.from_eq1.contact_angle_deg

@@ -17,46 +17,37 @@ The undeformed quadratic gap lives in `corrugate.contact.quadratic_gap`.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
-
-@dataclass(frozen=True)
-class Creepages:
-    """Longitudinal, lateral [-] and spin [1/m] creepage."""
-
-    longitudinal: float
-    lateral: float
-    spin_per_m: float
+from .contact.grid import Creepage
 
 
 def eq1_creepages(wheel: int, rolling_radius_m: float, nominal_radius_m: float, yaw_rad: float,
                   roll_angle_rad: float, contact_angle_rad: float, half_distance_l0_m: float,
-                  curve_radius_m: float) -> Creepages:
-    """Eq. (1) for wheel 1 or 2."""
+                  curve_radius_m: float) -> Creepage:
+    """Eq. (1) for wheel 1 or 2: longitudinal, lateral [-] and spin [1/m] creepage."""
     if wheel not in (1, 2):
         raise ValueError("wheel must be 1 or 2")
     sign = (-1) ** wheel
     xi = (1.0 - rolling_radius_m / nominal_radius_m) * math.cos(yaw_rad) + sign * half_distance_l0_m / curve_radius_m
     eta = -math.sin(yaw_rad) * math.cos(roll_angle_rad - sign * contact_angle_rad)
     spin = sign * math.sin(contact_angle_rad) / nominal_radius_m - sign * math.cos(contact_angle_rad) / curve_radius_m
-    return Creepages(xi, eta, spin)
+    return Creepage(xi, eta, spin)
 
 
-def scenario_creepages(scenario) -> Creepages:
+def scenario_creepages(scenario) -> Creepage:
     """The creepages a scenario states: Eq. (2) for its wheel, components overridden, or Eq. (1)."""
-    from .config import PAPER_CONTACT_ANGLE_DEG, PAPER_CREEPAGES, PAPER_ROLLING_RADIUS_M
+    from .config import PAPER_CREEPAGES, PAPER_ROLLING_RADIUS_M
 
     wheel = scenario.rail.wheel
     settings = scenario.creepage
     if settings.from_eq1 is not None:
         e = settings.from_eq1
-        angle = e.contact_angle_deg if e.contact_angle_deg is not None else PAPER_CONTACT_ANGLE_DEG[wheel]
         radius = e.rolling_radius_m if e.rolling_radius_m is not None else PAPER_ROLLING_RADIUS_M[wheel]
         return eq1_creepages(wheel, radius, e.nominal_radius_m, math.radians(e.yaw_deg),
-                             math.radians(e.roll_angle_deg), math.radians(angle), e.half_distance_l0_m,
+                             math.radians(e.roll_angle_deg), scenario.contact_angle_rad(), e.half_distance_l0_m,
                              e.curve_radius_m)
     paper = PAPER_CREEPAGES[wheel]
-    return Creepages(
+    return Creepage(
         settings.longitudinal if settings.longitudinal is not None else paper["longitudinal"],
         settings.lateral if settings.lateral is not None else paper["lateral"],
         settings.spin_per_m if settings.spin_per_m is not None else paper["spin_per_m"],

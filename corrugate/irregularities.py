@@ -78,9 +78,10 @@ def roughness(nx_cells: int, ny: int, peak_to_valley_m: float, seed: int = 1,
 
 
 def scratch(x: np.ndarray, ny: int, length_m: float, depth_m: float, start_m: float) -> np.ndarray:
-    """A half-sine dip across the width, (ny, n)."""
-    s = (x - start_m) / length_m
-    along = np.where((s >= 0.0) & (s <= 1.0), depth_m * np.sin(np.pi * np.clip(s, 0.0, 1.0)), 0.0)
+    """A half-sine dip across the width, (ny, n): the scratch of corrugate.dynamics.scratch_depth."""
+    from .dynamics.excitation import scratch_depth
+
+    along = scratch_depth(x, start_m + 0.5 * length_m, length_m, depth_m)
     return np.broadcast_to(along, (ny, x.size)).copy()
 
 

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .analysis import interior_slice, maximum_depth_line, sleeper_positions_m
+from .analysis import elements_x, interior_slice, maximum_depth_line, sleeper_positions_m
 from .atomic import atomic_output
 from .errors import InputError
 
@@ -120,7 +120,7 @@ def plot_depth(ax, results, passages=None, label=None):
     """The maximum depth across the width at each x (interior of the rail), constant wear (its mean
     over the interior) removed, for each passage (0 = initial surface)."""
     name = label if label is not None else _label(results)
-    nx = int(results.attrs.get("elements_x", 21))
+    nx = elements_x(results)
     x = results.x_m
     sl = interior_slice(x.size, nx)
     for k in passages or default_passages(results, "depth"):
@@ -143,7 +143,7 @@ def plot_pattern(ax, results, passage=None, undulation=False, length_m=None, lev
     `length_m` limits the view to the first metres of the rail."""
     k = passage if passage is not None else default_passages(results, "pattern")[0]
     depth = _surface(results, k)
-    nx = int(results.attrs.get("elements_x", 21))
+    nx = elements_x(results)
     sl = interior_slice(results.x_m.size, nx)  # the worn ends (end effect) would swamp the colour scale
     x, y, depth = results.x_m[sl], results.y_m, depth[:, sl]
     if undulation:
@@ -170,7 +170,7 @@ def plot_evolution(ax, results, label=None, drift_ax=None):
 
     name = label if label is not None else _label(results)
     k = np.arange(1, results.complete_passages + 1)
-    initial = peak_to_trough_m(results.initial_surface_depth_m, int(results.attrs.get("elements_x", 21)))
+    initial = peak_to_trough_m(results.initial_surface_depth_m, elements_x(results))
     line, = ax.plot(np.r_[0, k], 1e6 * np.r_[initial, results["peak_to_trough_m"]], lw=1.2,
                     marker="o", ms=2, label=f"{name}: depth")
     if drift_ax is None:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .analysis import dominant_wavelength_m, surface_drift_m
+from .analysis import dominant_wavelength_m, elements_x, surface_drift_m
 from .dynamics.spectrum import spectrum_peaks
 from .store import open_results
 
@@ -12,7 +12,7 @@ def info_summary(path, n_peaks: int = 5) -> dict:
     r = open_results(path)
     a = r.attrs
     per_passage = []
-    nx = int(a.get("elements_x", 21))
+    nx = elements_x(r)
     dx = float(r.x_m[1] - r.x_m[0]) if r.x_m.size > 1 else 0.0
     wavelength = dominant_wavelength_m(r.initial_surface_depth_m, nx, dx) if dx else None
     for k in range(r.complete_passages):

@@ -20,17 +20,17 @@ from pathlib import Path
 import numpy as np
 
 from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_in_band_m, dominant_wavelength_m, drift_m,
-                       drift_series_m, scenario_of, wavelength_band_rms,
+                       drift_series_m, elements_x, file_dynamics_parameters, scenario_of, wavelength_band_rms,
                        interior_slice, maximum_depth_line, peak_to_trough_m, profile_wavelength_band_m,
                        sleeper_span_profile, undulation)
-from .dynamics import VehicleTrackParameters, natural_frequencies_Hz, spectrum_peaks
+from .dynamics import natural_frequencies_Hz, spectrum_peaks
 from .atomic import atomic_output
 from .passage import centre_line
 from .store import open_results
 
 
 def _nx_dx(r):
-    return int(r.attrs.get("elements_x", 21)), float(r.x_m[1] - r.x_m[0])
+    return elements_x(r), float(r.x_m[1] - r.x_m[0])
 
 
 def _pick(r, passages):
@@ -48,8 +48,17 @@ def impulse(r) -> dict:
     return {"peaks_Hz": peaks, "bin_Hz": float(f[1] - f[0])}
 
 
-def rig(r, expected_frequency_Hz: float) -> dict:
+def rig_frequency_Hz(r) -> float:
+    """The frequency the rig of a file excites: Eq. (19)'s creepage oscillation if it has one, else the
+    prescribed load of Eq. (18)."""
+    dynamics = scenario_of(r)["dynamics"]
+    oscillation = dynamics.get("lateral_creepage_oscillation")
+    return float(oscillation["frequency_Hz"] if oscillation else dynamics["prescribed_load"]["frequency_Hz"])
+
+
+def rig(r) -> dict:
     """Sec. 3.4: the dominant wavelength of the wear (the roller surface after the last passage)."""
+    expected_frequency_Hz = rig_frequency_Hz(r)
     nx, dx = _nx_dx(r)
     k = r.complete_passages
     speed = float(r["speed_m_per_s"][k - 1])
@@ -71,7 +80,7 @@ def periodic(r) -> dict:
     depth0 = peak_to_trough_m(r.initial_surface_depth_m, nx)
     depth = np.asarray(r["peak_to_trough_m"])
     drift = drift_series_m(r)
-    wavelength = scenario_of(r)["irregularities"][0]["wavelength_m"]
+    wavelength = next(it["wavelength_m"] for it in scenario_of(r)["irregularities"] if it["kind"] == "periodic")
     speed = float(r["speed_m_per_s"][0])
     passing = speed / wavelength
     k_all = np.arange(1, depth.size + 1)
@@ -107,8 +116,7 @@ PAPER_TRACK_FREQUENCIES_HZ = (118.67, 271.27)  # Fig. 5
 def model_track_frequencies_Hz(r) -> list[float]:
     """The Fig. 5 peaks of the track model the file was run with (its stored dynamics parameters),
     from the linear analysis (corrugate.dynamics.natural_frequencies_Hz)."""
-    params = VehicleTrackParameters.model_validate(json.loads(r.attrs["dynamics_parameters"]))
-    return natural_frequencies_Hz(params, 2, float(r["speed_m_per_s"][0]))
+    return natural_frequencies_Hz(file_dynamics_parameters(r), 2, float(r["speed_m_per_s"][0]))
 
 
 def roughness(r, passages=(1, 10, 30, 50)) -> dict:
@@ -168,7 +176,7 @@ def sleeper(r) -> dict:
     _, p = sleeper_span_profile(r, r["contact_position_m"][k - 1], r["load_N"][k - 1] - r["static_load_N"][k - 1])
     half = frac.size // 2
     f, a = _spectrum(r, k)
-    pitch = json.loads(r.attrs["dynamics_parameters"])["sleeper_pitch_m"]
+    pitch = file_dynamics_parameters(r).sleeper_pitch_m
     out = {
         "passages": k, "speed_m_per_s": speed,
         "wear_peak_at_span_fraction": float(frac[int(np.nanargmax(w))]),
@@ -232,9 +240,9 @@ def collect(folder) -> dict:
     for name in ("sec3_3_impulse", "sec3_3_impulse_jin2005"):
         if (r := have(name)) is not None:
             out[name] = impulse(r)
-    for name, freq in (("sec3_4_rig_a", 550.0), ("sec3_4_rig_b", 1740.0)):
+    for name in ("sec3_4_rig_a", "sec3_4_rig_b"):
         if (r := have(name)) is not None:
-            out[name] = rig(r, freq)
+            out[name] = rig(r)
     for w in ("40mm", "81_92mm", "120mm", "186_96mm", "81_92mm_jin2005", "186_96mm_jin2005"):
         if (r := have(f"sec4_1_periodic_{w}")) is not None:
             out[f"sec4_1_periodic_{w}"] = periodic(r)

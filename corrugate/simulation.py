@@ -80,7 +80,7 @@ class Prepared:
 
 def prepare(scenario, solver: Optional[str] = None, passages: Optional[int] = None) -> Prepared:
     """Validate what depends on other modules and build everything a run needs (no files written)."""
-    from .contact import ContactGrid, Creepage, Material, make_solver, quadratic_gap
+    from .contact import ContactGrid, Material, make_solver, quadratic_gap
     from .contact.solver import check_backend
     from .geometry import scenario_creepages
     from .irregularities import cell_centres, initial_surface, lateral_centres, track_flexibility
@@ -102,8 +102,7 @@ def prepare(scenario, solver: Optional[str] = None, passages: Optional[int] = No
     c = scenario.contact
     grid = ContactGrid(nx=c.elements_x, ny=c.elements_y, dx=c.element_length_m, dy=c.element_width_m)
     material = Material(shear_modulus=c.shear_modulus_Pa, poisson=c.poisson)
-    creep = scenario_creepages(scenario)
-    creepage = Creepage(longitudinal=creep.longitudinal, lateral=creep.lateral, spin=creep.spin_per_m)
+    creepage = scenario_creepages(scenario)
     gap = quadratic_gap(grid, 1.0 / (2.0 * c.wheel_radius_m), 1.0 / (2.0 * c.rail_crown_radius_m))
     surface = initial_surface(scenario)
     speeds = scenario.speed.schedule(scenario.passages)

@@ -10,6 +10,8 @@ import numpy as np
 from typer.testing import CliRunner
 
 from corrugate.cli import app
+from corrugate.dynamics import load_parameter_set
+from corrugate.dynamics.frequency import natural_frequencies_Hz
 
 ROOT = Path(__file__).resolve().parents[1]
 runner = CliRunner()
@@ -34,6 +36,15 @@ def test_impulse_scenario_runs_and_info_json_prints_spectrum_peaks(tmp_path):
     peaks = summary["spectrum_peaks_Hz"]
     assert isinstance(peaks, list) and len(peaks) >= 2 and all(isinstance(f, float) for f in peaks)
     assert summary["passages"][0]["spectrum_peaks_Hz"] == peaks
+    # the two strongest peaks are the model's own track frequencies, computed independently from the
+    # linearised model's receptance (119.2 and 282.3 Hz for jin2005_fig5): within half a bin of the
+    # 180 ms record (5.56 Hz bins; the peaks are refined between bins; measured 0.03 and 0.7 Hz)
+    bin_Hz = 1.0 / (4.0 / 22.222)
+    natural = natural_frequencies_Hz(load_parameter_set("jin2005_fig5"))
+    print("info peaks", peaks[:2], "natural frequencies", natural)
+    assert sorted(min(natural, key=lambda f: abs(f - p)) for p in peaks[:2]) == natural
+    for p in peaks[:2]:
+        assert min(abs(p - f) for f in natural) < 0.5 * bin_Hz, (peaks, natural)
     with h5py.File(out, "r") as f:
         freq, amp = f["spectrum_frequency_Hz"][0], f["delta_load_spectrum_N"][0]
         # strongest first: the amplitude at each listed peak (nearest bin) does not increase down the list

@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
+from cli_checks import one_line_error, refused_scenario
 from corrugate.cli import app
 from corrugate.config import FIG17_COUNTS, Scenario, load_scenario, scenario_from_dict
 
@@ -73,26 +74,11 @@ BAD = {
 }
 
 
-def _one_line_error(result, field: str):
-    assert result.exit_code == 2, f"exit code {result.exit_code}: {result.stdout}{result.stderr}"
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1, f"expected one line, got: {result.stderr!r}"
-    assert "Traceback" not in result.stderr
-    assert field in lines[0], f"the message should name {field}: {lines[0]}"
-
-
 @pytest.mark.parametrize("case", sorted(BAD))
 @pytest.mark.parametrize("command", ["validate", "run"])
 def test_bad_scenarios_exit_2_with_one_line_and_leave_no_file(tmp_path, case, command):
     text, field = BAD[case]
-    scenario = tmp_path / "bad.yaml"
-    scenario.write_text(text)
-    out = tmp_path / "out" / "result.h5"
-    out.parent.mkdir()
-    args = [command, str(scenario)] + (["-o", str(out), "--no-progress"] if command == "run" else [])
-    result = runner.invoke(app, args)
-    _one_line_error(result, field)
-    assert list(out.parent.iterdir()) == [], "no output file may be left behind"
+    refused_scenario(tmp_path, text, field, command)
 
 
 def test_output_in_a_missing_directory_exits_2_and_writes_nothing(tmp_path):
@@ -100,7 +86,7 @@ def test_output_in_a_missing_directory_exits_2_and_writes_nothing(tmp_path):
     scenario.write_text(GOOD)
     out = tmp_path / "missing" / "result.h5"
     result = runner.invoke(app, ["run", str(scenario), "-o", str(out), "--no-progress"])
-    _one_line_error(result, "output")
+    one_line_error(result, "output")
     assert not out.parent.exists()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["good.yaml"]
 

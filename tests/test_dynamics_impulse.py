@@ -11,17 +11,8 @@ FIG5_HZ = (118.67, 271.27)
 MASSES = {"per wheel": (19600.0, 1400.0), "per wheelset halved": (9800.0, 700.0)}
 HERTZ = {"literal 1.1819e9": 1.1819e9, "1.1819e11": 1.1819e11, "Zhai 8.43e10": 8.43e10,
          "Hertz R420/R300 9e10": 9.0e10}
-# The two strongest peaks [Hz] measured for each reading (docs/dynamics.md, Fig. 5 table).
-TABLE = {
-    ("per wheel", "literal 1.1819e9"): (71.7, 265.1),
-    ("per wheel", "1.1819e11"): (372.0, 111.4),
-    ("per wheel", "Zhai 8.43e10"): (365.2, 110.0),
-    ("per wheel", "Hertz R420/R300 9e10"): (366.6, 110.3),
-    ("per wheelset halved", "literal 1.1819e9"): (77.9, 265.0),
-    ("per wheelset halved", "1.1819e11"): (378.7, 122.1),
-    ("per wheelset halved", "Zhai 8.43e10"): (371.6, 120.8),
-    ("per wheelset halved", "Hertz R420/R300 9e10"): (373.1, 121.1),
-}
+# The readings of Table 1's masses and C_H (their measured peaks: docs/dynamics.md, Fig. 5 table).
+READINGS = [(masses, hertz) for masses in MASSES for hertz in HERTZ]
 
 
 def reading(masses: str, hertz: str):
@@ -36,7 +27,7 @@ def reading(masses: str, hertz: str):
 def results():
     """The impulse test for all eight readings (0.5 s records, full 100-mode model: about 1 s of
     run time each)."""
-    return {key: impulse_test(reading(*key)) for key in TABLE}
+    return {key: impulse_test(reading(*key)) for key in READINGS}
 
 
 @pytest.fixture(scope="module")
@@ -45,11 +36,15 @@ def peaks(results):
     return {key: result.peaks_Hz[:2] for key, result in results.items()}
 
 
-def test_fig5_table(peaks):
-    """The measured peaks are those of the table in docs/dynamics.md (to 0.5 %, a fraction of the
-    2 Hz frequency resolution of a 0.5 s record)."""
-    for key, expected in TABLE.items():
-        np.testing.assert_allclose(peaks[key], expected, rtol=5e-3, err_msg=str(key))
+def test_fig5_table_peaks_are_the_natural_frequencies_of_each_reading(peaks):
+    """The two strongest impulse peaks of every reading (the Fig. 5 table of docs/dynamics.md) are the
+    model's natural frequencies computed independently from its linearised receptance
+    (natural_frequencies_Hz): within 0.5 % (measured 0.1 % at most: the record's 2 Hz bins with the
+    peaks refined between them; the issue's time- vs frequency-domain bound is 2 %)."""
+    for key in READINGS:
+        natural = natural_frequencies_Hz(reading(*key))
+        print(key, "impulse", [f"{f:.1f}" for f in sorted(peaks[key])], "natural", [f"{f:.1f}" for f in natural])
+        np.testing.assert_allclose(sorted(peaks[key]), natural, rtol=5e-3, err_msg=str(key))
 
 
 def test_no_reading_reproduces_both_fig5_peaks_and_jin2005_reproduces_one(peaks):

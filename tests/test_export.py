@@ -11,17 +11,12 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from cli_checks import one_line_error, rig_scenario
 from corrugate.cli import app
 
 runner = CliRunner()
 
-RIG = """\
-name: rig
-passages: 2
-rail: {analysed_length_m: 0.03, run_in_length_m: 0.0}
-dynamics: {model: prescribed}
-irregularities: [{kind: periodic, wavelength_m: 0.01, amplitude_m: 1.0e-6}]
-"""
+RIG = rig_scenario(extra="irregularities: [{kind: periodic, wavelength_m: 0.01, amplitude_m: 1.0e-6}]\n")
 
 
 @pytest.fixture(scope="module")
@@ -85,7 +80,4 @@ def test_load_is_a_row_per_passage_and_step(results):
 @pytest.mark.parametrize("args, field", [(["--what", "spectrum"], "--what"), (["--passages", "3"], "--passages"),
                                          (["--passages", "0"], "--passages"), (["-o", "/no/such/dir/x.csv"], "--output")])
 def test_bad_export_options_exit_2_naming_the_option(results, args, field):
-    result = runner.invoke(app, ["export", str(results), *args])
-    assert result.exit_code == 2
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and f" {field}:" in lines[0], result.stderr
+    one_line_error(runner.invoke(app, ["export", str(results), *args]), f" {field}:")

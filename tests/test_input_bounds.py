@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
+from cli_checks import one_line_error, refused_scenario
 from corrugate.cli import app
 
 runner = CliRunner()
@@ -48,6 +49,8 @@ BAD_SCENARIOS = {
     # the wrong field was named before (time_step_s)
     "infinite speed": (SHORT + "speed: {constant_m_per_s: .inf}\n", "speed.constant_m_per_s"),
     "NaN friction": (SHORT + "contact: {friction: .nan}\n", "contact.friction"),
+    # found by the property tests: an infinite frictional power (work / dt with dt ~ 1e-311 s) at exit 0
+    "speed 1e308": (SHORT + "speed: {constant_m_per_s: 1.0e+308}\n", "speed.constant_m_per_s"),
     "too many elements": (SHORT + "contact: {elements_x: 200, elements_y: 200}\n", "contact.elements_x"),
     "creepage beyond full slip": (SHORT + "creepage: {lateral: 1.5}\n", "creepage.lateral"),
     "memory to read the passages back": ("passages: 900000\n", "passages"),
@@ -55,23 +58,14 @@ BAD_SCENARIOS = {
 
 
 def _one_line_error(result, field: str):
-    assert result.exit_code == 2, f"exit code {result.exit_code}: {result.stdout}{result.stderr}"
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and "Traceback" not in result.stderr, result.stderr
-    assert f" {field}:" in lines[0], f"the message should name {field}: {lines[0]}"
+    one_line_error(result, f" {field}:")
 
 
 @pytest.mark.parametrize("case", sorted(BAD_SCENARIOS))
 @pytest.mark.parametrize("command", ["validate", "run"])
 def test_bad_scenario_is_refused_by_validate_and_run_naming_the_field(tmp_path, case, command):
     text, field = BAD_SCENARIOS[case]
-    scenario = tmp_path / "bad.yaml"
-    scenario.write_text(text)
-    out = tmp_path / "out"
-    out.mkdir()
-    extra = ["-o", str(out / "r.h5"), "--no-progress"] if command == "run" else []
-    _one_line_error(runner.invoke(app, [command, str(scenario), *extra]), field)
-    assert list(out.iterdir()) == []
+    refused_scenario(tmp_path, text, f" {field}:", command)
 
 
 def test_measured_profile_with_nan_is_refused_naming_the_irregularity(tmp_path):

@@ -10,18 +10,14 @@ import pytest
 from filelock import FileLock, Timeout
 from typer.testing import CliRunner
 
+from cli_checks import one_line_error, rig_scenario
 from corrugate.cli import app
 from corrugate.output_lock import lock_path
 from corrugate.simulation import Progress, run
 
 runner = CliRunner()
 
-TINY = """\
-name: tiny
-passages: 2
-rail: {analysed_length_m: 0.03, run_in_length_m: 0.0}
-dynamics: {model: prescribed}
-"""
+TINY = rig_scenario("tiny")
 
 HOLD_LOCK = """\
 import sys, time
@@ -44,9 +40,7 @@ def test_a_second_writer_is_refused_while_another_process_writes_the_output(tmp_
         assert holder.stdout.readline().strip() == "locked"
         for extra in (["--resume"], ["--overwrite"]):
             second = runner.invoke(app, ["run", str(scenario), "-o", str(out), "--no-progress", *extra])
-            assert second.exit_code == 2
-            lines = second.stderr.strip().splitlines()
-            assert len(lines) == 1 and "output" in lines[0] and "another corrugate run" in lines[0]
+            assert "another corrugate run" in one_line_error(second, "output: ")
         assert out.read_bytes() == before, "the refused writer must not touch the file"
         assert not (tmp_path / "tiny.h5.partial").exists()
     finally:

@@ -1,4 +1,5 @@
-"""`corrugate plot`: every figure kind writes a file with labelled axes (units); bad input exits 2 with one line.
+"""`corrugate plot`: every figure kind writes a figure that is not blank, with labelled axes (units), whose
+curves are the file's arrays; bad input exits 2 with one line.
 
 One small run (a periodic corrugation over 0.12 m with the track model, sleeper flexibility on, two
 passages) serves every kind, so the physics here is not the point: the paper tests are.
@@ -8,10 +9,13 @@ from __future__ import annotations
 
 import re
 
+import h5py
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.image
 import matplotlib.pyplot as plt
+import numpy as np
 import pytest
 from typer.testing import CliRunner
 
@@ -45,11 +49,62 @@ def results_file(tmp_path_factory):
 
 
 @pytest.mark.parametrize("kind", KINDS)
-def test_every_kind_writes_a_png(results_file, tmp_path, kind):
+def test_every_kind_writes_a_png_that_is_not_blank(results_file, tmp_path, kind):
     out = tmp_path / f"{kind}.png"
     result = runner.invoke(app, ["plot", str(results_file), kind, "-o", str(out)])
     assert result.exit_code == 0, result.stderr
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", "a PNG file is written"
+    pixels = matplotlib.image.imread(out)[..., :3]
+    # the data are drawn in colour, frames, ticks and labels in black and grey: labelled but empty
+    # axes have no pixel whose channels differ by more than 0.25 (measured: 0 of 259 200; the kinds
+    # here: 0.6 % for the sparsest line plot, 56 % for the pattern)
+    coloured = np.mean(np.ptp(pixels, axis=2) > 0.25)
+    print(f"{kind}: {coloured:.4f} of the pixels in colour")
+    assert coloured > 0.002, coloured
+
+
+def _lines(ax):
+    return [(np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)) for line in ax.get_lines()]
+
+
+def test_plotted_data_are_the_files_arrays_in_the_labelled_units(results_file):
+    """Each curve against the arrays read here with h5py, scaled to the units on its axis label
+    (exact up to the one multiplication: rtol 1e-12)."""
+    r = open_results(results_file)
+    with h5py.File(results_file, "r") as f:
+        nx = int(f.attrs["elements_x"])
+        interior = slice(nx - 1, f["x"].shape[0] - nx + 1)
+        fig, ax = plt.subplots()
+        plot_spectrum(ax, r, [2])
+        (fx, ay), = _lines(ax)
+        np.testing.assert_allclose(fx, f["spectrum_frequency_Hz"][1][1:], rtol=1e-12)
+        np.testing.assert_allclose(ay, 1e-3 * f["delta_load_spectrum_N"][1][1:], rtol=1e-12)  # [kN]
+        plt.close(fig)
+        fig, ax = plt.subplots()
+        plot_load(ax, r, [1])
+        (x, dp), = _lines(ax)
+        np.testing.assert_allclose(x, 1e3 * f["contact_position_m"][0], rtol=1e-12)  # [mm]
+        np.testing.assert_allclose(dp, 1e-3 * (f["load_N"][0] - f["static_load_N"][0]), rtol=1e-12, atol=1e-12)
+        plt.close(fig)
+        fig, ax = plt.subplots()
+        plot_depth(ax, r, [2])
+        (x, depth), = [line for line in _lines(ax) if line[0].size > 2]  # not the sleeper marks
+        deepest = f["surface_depth_m"][1].max(axis=0)[interior]
+        np.testing.assert_allclose(x, 1e3 * f["x"][interior], rtol=1e-12)
+        np.testing.assert_allclose(depth, 1e6 * (deepest - deepest.mean()), rtol=1e-9, atol=1e-9)  # [µm]
+        plt.close(fig)
+        fig, ax = plt.subplots()
+        plot_evolution(ax, r)
+        (k, depth), = _lines(ax)[:1]
+        np.testing.assert_array_equal(k, [0, 1, 2])
+        np.testing.assert_allclose(depth[1:], 1e6 * f["peak_to_trough_m"][...], rtol=1e-12)
+        plt.close(fig)
+        fig, ax = plt.subplots()
+        plot_pattern(ax, r, 2)
+        levels = ax.collections[0].levels
+        surface = 1e6 * f["surface_depth_m"][1][:, interior]
+        assert levels[0] <= surface.min() and levels[-1] >= surface.max(), "the colours span the surface"
+        plt.close(fig)
 
 
 def test_pdf_and_svg_and_overlay(results_file, tmp_path):

@@ -19,6 +19,7 @@ from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
+from cli_checks import one_line_error
 from corrugate.cli import app
 
 runner = CliRunner()
@@ -130,12 +131,6 @@ def _write(path, data) -> None:
     path.write_text(json.dumps(data))
 
 
-def _refused_in_one_line(result) -> None:
-    assert result.exit_code == 2, f"exit {result.exit_code}: {result.stdout}{result.stderr}{result.exception!r}"
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: ") and "Traceback" not in result.stderr, result.stderr
-
-
 def _finite_results(path) -> None:
     with h5py.File(path, "r") as f:
         for name in ("surface_depth_m", "wear_depth_m", "load_N", "creep_force_N", "delta_load_spectrum_N",
@@ -154,10 +149,10 @@ def test_any_scenario_runs_with_finite_results_or_is_refused_in_one_line(tmp_pat
     out = folder / "out"
     out.mkdir()
     if checked.exit_code != 0:
-        _refused_in_one_line(checked)
+        one_line_error(checked)
         event("refused by validate and run")
         ran = runner.invoke(app, ["run", str(scenario), "-o", str(out / "r.h5"), "--no-progress"])
-        _refused_in_one_line(ran)  # validate and run agree
+        one_line_error(ran)  # validate and run agree
         assert list(out.iterdir()) == []
         return
     assert checked.stdout.startswith("ok: ")
@@ -172,7 +167,7 @@ def test_any_scenario_runs_with_finite_results_or_is_refused_in_one_line(tmp_pat
         event("ran")
         _finite_results(out / "r.h5")
     else:  # a run-time guard: the contact solver or the dynamics could not go on
-        _refused_in_one_line(ran)
+        one_line_error(ran)
         event("stopped by a run-time guard")
         assert "passage 1: " in ran.stderr and sorted(p.name for p in out.iterdir()) == [".r.h5.lock"]
 
@@ -185,7 +180,7 @@ def test_any_contact_case_solves_to_finite_numbers_or_is_refused_in_one_line(tmp
     _write(case, _with(CASE, changes))
     result = runner.invoke(app, ["contact", str(case), "--json", "-o", str(folder / "c.h5")])
     if result.exit_code != 0:
-        _refused_in_one_line(result)
+        one_line_error(result)
         event("refused")
         assert sorted(p.name for p in folder.iterdir()) == ["case.yaml"]
         return
@@ -223,7 +218,7 @@ def test_any_plot_options_draw_or_are_refused_in_one_line(tiny_results, tmp_path
     elif result.exit_code == 2 and "Usage:" in result.stderr:
         pass  # typer refused an option value that is not a number (its own usage message, exit 2)
     else:
-        _refused_in_one_line(result)
+        one_line_error(result)
         assert not out.exists()
 
 
@@ -236,4 +231,4 @@ def test_any_export_options_write_csv_or_are_refused_in_one_line(tiny_results, w
         lines = result.stdout.strip().splitlines()
         assert len(lines) >= 2 and all(len(line.split(",")) == len(lines[0].split(",")) for line in lines)
     else:
-        _refused_in_one_line(result)
+        one_line_error(result)

@@ -10,6 +10,7 @@ import pytest
 from typer.testing import CliRunner
 
 import corrugate.dynamics
+from cli_checks import one_line_error, rig_scenario
 from corrugate.cli import app
 from corrugate.contact import SolverDidNotConverge
 from corrugate.contact.grid import ContactGrid, Material
@@ -21,12 +22,7 @@ from corrugate.passage import contact_positions
 runner = CliRunner()
 
 # the rig of Sec. 3.4 (prescribed load): fast, and its load is a closed form to corrupt at a known step
-RIG = """\
-name: rig
-passages: 3
-rail: {analysed_length_m: 0.03, run_in_length_m: 0.0}
-dynamics: {model: prescribed}
-"""
+RIG = rig_scenario(passages=3)
 BAD_STEP = 7
 
 
@@ -61,14 +57,12 @@ def test_a_diverged_load_stops_the_run_at_its_passage_and_position_and_resume_co
     with monkeypatch.context() as patch:
         _corrupt_second_passage(patch, value)
         failed = _run(scenario, out)
-    assert failed.exit_code == 2
-    lines = failed.stderr.strip().splitlines()
-    assert len(lines) == 1 and "Traceback" not in failed.stderr, failed.stderr
+    line = one_line_error(failed)
     # x_P of the corrupted step, as the passage module places the contact (independent of the message code)
     n_rail = int(round(0.03 / 0.8e-3))
     x_bad = contact_positions(n_rail, 21, 0.8e-3)[BAD_STEP]
-    assert lines[0].startswith("error: passage 2: ") and f"x_P = {x_bad:.4f} m" in lines[0]
-    assert "diverged" in lines[0] and "passages 1..1 are kept" in lines[0]
+    assert line.startswith("error: passage 2: ") and f"x_P = {x_bad:.4f} m" in line
+    assert "diverged" in line and "passages 1..1 are kept" in line
     assert not out.exists()
     with h5py.File(tmp_path / "rig.h5.partial", "r") as f:
         assert list(f["passage_complete"][...]) == [1, 0, 0]
@@ -94,11 +88,10 @@ def test_solver_non_convergence_in_the_first_passage_stops_the_run_and_leaves_no
     scenario = tmp_path / "rig.yaml"
     scenario.write_text(RIG)
     result = _run(scenario, tmp_path / "rig.h5")
-    assert result.exit_code == 2
-    lines = result.stderr.strip().splitlines()
+    line = one_line_error(result)
     x_first = contact_positions(int(round(0.03 / 0.8e-3)), 21, 0.8e-3)[0]
-    assert len(lines) == 1 and lines[0].startswith("error: passage 1: ") and f"x_P = {x_first:.4f} m" in lines[0]
-    assert "did not converge" in lines[0] and "no passage was completed" in lines[0]
+    assert line.startswith("error: passage 1: ") and f"x_P = {x_first:.4f} m" in line
+    assert "did not converge" in line and "no passage was completed" in line
     # only the (empty) lock file stays: removing it on release would let two writers lock different files
     assert sorted(p.name for p in tmp_path.iterdir()) == [".rig.h5.lock", "rig.yaml"]
 

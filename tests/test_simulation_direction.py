@@ -58,29 +58,33 @@ def test_the_wheel_rolls_in_plus_x_and_the_load_responds_only_after_it_reaches_a
     assert np.abs(difference[x > 0.2]).max() > 100.0
 
 
-def test_drift_of_an_initial_periodic_corrugation(tmp_path):
-    """Sec. 4.1: 81.92 mm initial corrugation, b0 = 0.0005 mm, 22.222 m/s, wear scale 1000 (one
-    simulated passage = 1000 real ones, so that three passages move the profile measurably). The
-    drift of the centre-line undulation relative to the initial one is reported with its sign
-    (positive = in the rolling direction +x); it must be a small fraction of the wavelength."""
-    wavelength = 0.08192
+def test_drift_of_an_initial_periodic_corrugation_is_forward_and_grows(tmp_path):
+    """Sec. 4.1 (Fig. 9c): a 120 mm initial corrugation, b0 = 0.0005 mm, 22.222 m/s, parameter set
+    jin2005_fig5, wear scale 1000 (one simulated passage = 1000 real ones). The corrugation moves in
+    the rolling direction (+x) by about 8 um per simulated passage (measured +9.1, +17.0, +24.7 um),
+    two orders of magnitude above the resolution of either estimate, while its depth falls.
+    Checks: the drift is positive and grows every passage; the cross-correlation agrees with an
+    independent least-squares sinusoid phase to 3 % (measured 0.1-0.7 %; the correlation's parabolic
+    peak refinement is biased by a few hundredths of a 0.8 mm cell); after three passages it lies
+    between 15 and 35 um (the measured 24.7 um within 40 %, room for solver round-off over passages)."""
+    wavelength = 0.120
     r = _run(tmp_path, "drift", {
         "passages": 3,
-        "rail": {"analysed_length_m": 0.2, "run_in_length_m": 0.2},
+        "rail": {"analysed_length_m": 0.3, "run_in_length_m": 0.3},
         "wear": {"scale": 1000.0},
+        "dynamics": {"parameter_set": "jin2005_fig5"},
         "irregularities": [{"kind": "periodic", "wavelength_m": wavelength}],
     })
     initial = r.initial_surface_depth_m
     drifts = [surface_drift_m(initial, r["surface_depth_m"][k], 21, 0.8e-3, wavelength / 2) for k in range(3)]
-    sl = slice(20, 250 - 20)
+    sl = slice(20, r.x_m.size - 20)
     x = r.x_m[sl]
     phase = [_phase_drift(initial[10, sl], r["surface_depth_m"][k][10, sl], x, wavelength) for k in range(3)]
-    print("drift after passages 1..3 [mm] (+ = rolling direction): cross-correlation",
-          [f"{1e3 * d:+.4f}" for d in drifts], "sinusoid phase", [f"{1e3 * d:+.4f}" for d in phase],
+    print("drift after passages 1..3 [um] (+ = rolling direction): cross-correlation",
+          [f"{1e6 * d:+.2f}" for d in drifts], "sinusoid phase", [f"{1e6 * d:+.2f}" for d in phase],
           "peak-to-trough [um]:", [f"{1e6 * v:.4f}" for v in r["peak_to_trough_m"]])
-    # the two estimates agree to 25 % or 2 um: the cross-correlation's parabolic refinement is biased by a
-    # few hundredths of a cell (0.8 mm) for drifts this small
+    assert 0 < drifts[0] < drifts[1] < drifts[2], "forward, and further with every passage"
     for d, p in zip(drifts, phase):
-        assert d == pytest.approx(p, rel=0.25, abs=2e-6)
-    assert all(abs(d) < wavelength / 4 for d in drifts)
+        assert d == pytest.approx(p, rel=0.03)
+    assert 15e-6 < drifts[2] < 35e-6
     assert r["peak_to_trough_m"][2] < r["peak_to_trough_m"][0] < 2.0e-6, "Fig. 9: the depth decreases"

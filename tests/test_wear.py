@@ -1,4 +1,4 @@
-"""Wear (Eqs. 7-10) laid onto the rail grid: conservation of frictional work, and uniform wear of a
+"""Wear (Eqs. 7-10) laid onto the rail grid: Eq. 8 from the tractions and slips, and uniform wear of a
 smooth rail under a constant load."""
 
 from __future__ import annotations
@@ -32,26 +32,41 @@ def _run(tmp_path, name, data):
     return scenario, results
 
 
-def test_wear_volume_equals_cw_over_rho_times_frictional_work(tmp_path):
-    """Total wear volume of a passage = Cw/rho x (wear scale) x the sum over steps of the frictional
-    power times dt. Tolerance 1e-9 relative: both are sums of the same ~1e5 positive numbers in different
-    orders, so only rounding (~1e-13) may separate them; a lost or doubled element would be ~1e-2."""
-    _, r = _run(tmp_path, "conservation", {
-        "passages": 2,
-        "rail": {"analysed_length_m": 0.04, "run_in_length_m": 0.05},
-        "wear": {"scale": 50.0},
-        "dynamics": {"overrides": {"rail_mode_count": 30}},
-        "irregularities": [{"kind": "periodic", "wavelength_m": 0.02, "amplitude_m": 2.0e-7}],
+def test_wear_of_a_passage_is_eq8_from_the_steady_tractions_and_slips(tmp_path):
+    """A smooth rail under the constant rig load (Eq. 18, zero amplitude): every step is the steady
+    rolling state, so each interior cell (passed by all 21 elements of its row) wears
+    Cw/rho x scale x sum over the row of |S . p| (Eqs. 8, 10), computed here with numpy from the
+    tractions and slips of one steady-rolling solution, not by the passage's wear bookkeeping (the
+    work against the creep forces is tests/test_contact_energy.py). Tolerance 1e-5 relative: the
+    transient steps are solved to 1e-6 of max |p_tau|, the steady start to 1e-7 (measured 5e-7);
+    a lost or doubled element or step would be 5 % or more."""
+    import math
+
+    from corrugate.config import PAPER_CONTACT_ANGLE_DEG, PAPER_CREEPAGES, PAPER_STATIC_WHEEL_LOAD_N
+    from corrugate.contact import ContactGrid, Creepage, Material, TransientRolling, make_solver, quadratic_gap
+
+    scale = 20.0
+    scenario, r = _run(tmp_path, "eq8", {
+        "rail": {"analysed_length_m": 0.048, "run_in_length_m": 0.0},
+        "wear": {"scale": scale},
+        "dynamics": {"model": "prescribed", "prescribed_load": {"amplitude_ratio": 0.0}},
     })
-    cell_area = 0.8e-3 * 0.8e-3
-    for k in range(2):
-        volume = r["wear_depth_m"][k].sum() * cell_area
-        expected = CW / RHO * 50.0 * r["frictional_work_J"][k]
-        residual = abs(volume - expected) / expected
-        print(f"passage {k + 1}: wear volume {volume:.6e} m^3, Cw/rho W = {expected:.6e} m^3, "
-              f"relative residual {residual:.2e}")
-        assert residual < 1e-9, f"passage {k + 1}: relative residual {residual:.3e}"
-        assert r["frictional_work_J"][k] > 0
+    grid = ContactGrid(21, 21, 0.8e-3, 0.8e-3)
+    paper = PAPER_CREEPAGES[1]
+    creepage = Creepage(paper["longitudinal"], paper["lateral"], paper["spin_per_m"])
+    solver = make_solver("fast", grid, Material(7.8125e10, 0.3), friction=0.3)
+    steady = TransientRolling(solver, creepage, grid.dx, 22.222).start_steady(
+        quadratic_gap(grid, 1 / (2 * 0.42), 1 / (2 * 0.30)),
+        PAPER_STATIC_WHEEL_LOAD_N * math.cos(math.radians(PAPER_CONTACT_ANGLE_DEG[1])))
+    eq8 = np.abs(np.sum(steady.slip * steady.traction, axis=0))  # (ny, nx) [J/m^2] per step
+    expected_row = CW / RHO * scale * eq8.sum(axis=1)
+
+    wear = r["wear_depth_m"][0][:, interior_slice(r["wear_depth_m"].shape[2], 21)]
+    worn = expected_row > 0
+    assert worn.sum() >= 10, "the contact is several elements wide"
+    relative = np.abs(wear[worn] - expected_row[worn, None]) / expected_row[worn, None]
+    print(f"largest relative difference from Eq. 8: {relative.max():.2e}")
+    assert relative.max() < 1e-5
 
 
 def test_smooth_rail_under_constant_load_wears_uniformly_away_from_the_ends(tmp_path):

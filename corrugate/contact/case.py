@@ -16,7 +16,8 @@ from pydantic import BaseModel, Field, ValidationError, model_validator
 
 from ..atomic import atomic_output
 from ..bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, RADIUS_RANGE_M, SHEAR_MODULUS_RANGE_PA,
-                      SPIN_LIMIT_PER_M, CreepageRatio, FrictionCoefficient, PoissonRatio, require_memory)
+                      SPIN_LIMIT_PER_M, CreepageRatio, FrictionCoefficient, PoissonRatio, SpeedMPerS,
+                      require_memory)
 from ..errors import InputError, from_validation_error
 from .grid import ContactGrid, Creepage, Material
 from .rolling import RollingStep, TransientRolling, quadratic_gap
@@ -72,7 +73,7 @@ class ContactCase(_Strict):
     gap: GapSpec = GapSpec()
     normal_force_N: float = Field(..., gt=0)
     creepage: CreepageSpec = CreepageSpec()
-    speed_m_per_s: float = Field(22.222, gt=0)
+    speed_m_per_s: SpeedMPerS = 22.222
     mode: Literal["steady", "transient"] = "steady"
     steps: Optional[int] = Field(None, ge=1, description="number of transient steps")
     start: Literal["zero", "steady"] = Field("zero", description="tangential state before the first transient step")

@@ -86,10 +86,6 @@ class TransientRolling:
     def _rigid_slip_for(self, creepage: Creepage | None) -> np.ndarray:
         return self._rigid_slip if creepage is None else creepage.rigid_slip(self.grid, self.step_length)
 
-    def reset(self) -> None:
-        """Forget the tangential state: the next step starts from zero traction."""
-        self.traction = None
-
     def _record(self, normal, tangential) -> RollingStep:
         work = frictional_work_density(tangential.traction, tangential.slip)
         return RollingStep(

@@ -110,10 +110,6 @@ class FastContactSolver(ContactSolver):
     def previous_displacement(self, traction, pressure):
         return self._tangential.previous_displacement(traction, np.asarray(pressure) > 0.0)
 
-    @property
-    def last_sweeps(self) -> int:
-        return self._tangential.last_sweeps
-
 
 class ClarabelContactSolver(ContactSolver):
     backend = "clarabel"

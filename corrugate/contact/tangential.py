@@ -271,7 +271,6 @@ class GaussSeidelTangentialSolver:
         self.relative_tolerance = relative_tolerance  # of max |p_tau|: 1e-3 of the agreement required
         self.max_sweeps = max_sweeps
         self.anderson_memory = anderson_memory
-        self.last_sweeps = 0
         self._kt = tuple(np.ascontiguousarray(k.T) for k in (kernels.xx, kernels.yy, kernels.xy))
         self._contact_blocks = ContactSetCache(self._gather)
         self._last: _LastStep | None = None
@@ -331,7 +330,6 @@ class GaussSeidelTangentialSolver:
                                                          self.max_sweeps, self.anderson_memory)
         if not converged:
             raise SolverDidNotConverge(f"tangential Gauss-Seidel did not converge in {sweeps} sweeps")
-        self.last_sweeps = sweeps
         traction[0, iy, ix], traction[1, iy, ix] = px, py
         slip[0, iy, ix], slip[1, iy, ix] = np.where(stick, 0.0, sx), np.where(stick, 0.0, sy)
         stick_grid[iy, ix] = stick

@@ -9,7 +9,7 @@ Public API (SI units throughout):
 * test rig (Sec. 3.4): `prescribed_load` (Eq. 18), `oscillating_creepage` (Eq. 19)
 * impulse test (Fig. 5): `scratch_depth`, `impulse_test`, `linear_spectrum`, `spectrum_peaks`
 * track flexibility (Fig. 19, Eqs. 22-24): `static_flexibility`, `sleeper_flexibility_function`
-* linear analysis about the static state: `load_receptance` (alias `receptance`),
+* linear analysis about the static state: `load_receptance`,
   `rail_receptance`, `impulse_load_spectrum`, `natural_frequencies_Hz` (the model's Fig. 5 peaks)
 """
 
@@ -26,7 +26,6 @@ from .parameters import VehicleTrackParameters, available_parameter_sets, load_p
 from .passage import LoadHistory, simulate_load_history, simulate_passage
 from .spectrum import linear_spectrum, spectrum_peaks
 
-receptance = load_receptance
 
 __all__ = [
     "ImpulseResult",
@@ -43,7 +42,6 @@ __all__ = [
     "oscillating_creepage",
     "prescribed_load",
     "rail_receptance",
-    "receptance",
     "scratch_depth",
     "simulate_load_history",
     "simulate_passage",
