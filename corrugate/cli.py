@@ -46,7 +46,7 @@ def reports_input_errors(command):
         try:
             return command(*args, **kwargs)
         except InputError as error:
-            typer.echo(f"error: {error}", err=True)
+            typer.echo("error: " + " ".join(str(error).split()), err=True)  # one line, whatever a library said
             raise typer.Exit(INPUT_ERROR_EXIT_CODE)
 
     return wrapper

@@ -108,3 +108,13 @@ def test_passages_option_out_of_range_is_refused(tmp_path, value):
     scenario.write_text(SHORT)
     result = runner.invoke(app, ["run", str(scenario), "-o", str(tmp_path / "r.h5"), "--passages", value])
     _one_line_error(result, "--passages")
+
+
+def test_files_that_are_not_what_a_command_reads_are_refused_in_one_line(tmp_path):
+    (tmp_path / "folder").mkdir()
+    (tmp_path / "binary.yaml").write_bytes(b"\xff\xfe\x00")
+    for args, field in ((["contact", "folder"], "folder"), (["contact", "binary.yaml"], "binary.yaml"),
+                        (["validate", "binary.yaml"], "binary.yaml"), (["info", "folder"], "folder"),
+                        (["export", "folder"], "file")):
+        # a directory made h5py's message two lines long: the CLI joins whatever it is told into one
+        one_line_error(runner.invoke(app, [args[0], str(tmp_path / args[1])]), field)

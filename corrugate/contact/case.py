@@ -114,12 +114,12 @@ class CaseResult:
 def load_case(path: Path) -> ContactCase:
     """Read and validate a case file; problems become one-line InputErrors naming the field."""
     path = Path(path)
+    if not path.is_file():
+        raise InputError(str(path), "no such file")
     try:
         raw = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise InputError(str(path), "no such file")
-    except yaml.YAMLError as error:
-        raise InputError(str(path), f"not valid YAML ({str(error).splitlines()[0]})")
+    except (yaml.YAMLError, UnicodeDecodeError) as error:
+        raise InputError(str(path), f"not valid YAML ({str(error).splitlines()[0]})") from None
     if not isinstance(raw, dict):
         raise InputError(str(path), "must be a YAML mapping of keys to values")
     try:
