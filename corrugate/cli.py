@@ -207,5 +207,19 @@ def schema():
     typer.echo(json.dumps(json_schema(), indent=2))
 
 
-def main() -> None:  # pragma: no cover - console entry point
-    app()
+def main(argv: Optional[list[str]] = None) -> None:
+    """The console entry point: as `app`, except that a bad option value, a missing argument or an
+    unknown command (click's usage errors, a box of several lines) is one line and exit code 2 too."""
+    args = sys.argv[1:] if argv is None else argv
+    if not args:
+        app(args=[], prog_name="corrugate")  # no arguments: the help, as before
+        return
+    try:
+        code = app(args=args, prog_name="corrugate", standalone_mode=False)
+    except Exception as error:
+        # click's UsageError (typer may carry its own copy of click): exit code 2 and format_message
+        if getattr(error, "exit_code", None) == INPUT_ERROR_EXIT_CODE and hasattr(error, "format_message"):
+            typer.echo("error: " + " ".join(error.format_message().split()), err=True)
+            sys.exit(INPUT_ERROR_EXIT_CODE)
+        raise
+    sys.exit(code if isinstance(code, int) else 0)
