@@ -28,6 +28,9 @@ import numpy as np
 
 from .errors import InputError
 
+#: kinds that are no rail-surface depth (they enter the dynamics only, see track_flexibility)
+DYNAMICS_ONLY_KINDS = ("sleeper_flexibility",)
+
 LCG_K = 13
 LCG_M = 2**LCG_K  # 8192
 
@@ -146,6 +149,8 @@ def initial_surface(scenario) -> np.ndarray:
         elif isinstance(item, Measured):
             surface += measured(scenario.resolve(item.file), x, ny, item.scale,
                                 field=f"irregularities.{i}.file")
+        elif item.kind not in DYNAMICS_ONLY_KINDS:
+            raise ValueError(f"irregularities.{i}: no rail surface is defined for kind {item.kind!r}")
     return surface
 
 

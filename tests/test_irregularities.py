@@ -80,3 +80,14 @@ def test_measured_profile_that_does_not_cover_the_rail_is_an_input_error(tmp_pat
                             "irregularities": [{"kind": "measured", "file": "short.csv"}]}, base_dir=tmp_path)
     with pytest.raises(InputError, match="irregularities.0.file"):
         initial_surface(s)
+
+
+def test_a_kind_without_a_surface_is_an_error_not_a_smooth_rail():
+    """initial_surface must not skip an irregularity it does not know (a new kind added to the schema
+    but not here would otherwise run on a smooth rail)."""
+    from types import SimpleNamespace
+
+    scenario = scenario_from_dict({"rail": {"analysed_length_m": 0.05}})
+    scenario.irregularities.append(SimpleNamespace(kind="wavy"))  # what the schema would let through
+    with pytest.raises(ValueError, match="irregularities.0: no rail surface is defined for kind 'wavy'"):
+        initial_surface(scenario)
