@@ -1,1 +1,0 @@
-contact: {element_length_m: 1e-310}

@@ -1,1 +1,0 @@
-rail: {analysed_length_m: 49, run_in_length_m: 1}

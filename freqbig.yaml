@@ -1,1 +1,0 @@
-dynamics: {model: prescribed, prescribed_load: {frequency_Hz: 1e308}}

@@ -1,1 +1,0 @@
-contact: {elements_x: 200, elements_y: 200}

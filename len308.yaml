@@ -1,1 +1,0 @@
-rail: {analysed_length_m: 1e308}

@@ -1,1 +1,0 @@
-dynamics: {overrides: {rail_mode_count: 1000000000000}}

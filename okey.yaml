@@ -1,1 +1,0 @@
-dynamics: {overrides: {nope: 1}}

@@ -1,1 +1,0 @@
-dynamics: {lateral_creepage_oscillation: {frequency_Hz: 20000}}

@@ -1,1 +1,0 @@
-dynamics: {overrides: {pad_stiffness_N_per_m: .inf}}

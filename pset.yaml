@@ -1,1 +1,0 @@
-dynamics: {parameter_set: nope}

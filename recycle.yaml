@@ -1,1 +1,0 @@
-irregularities: [{kind: roughness, recycle_after: 1e21}]

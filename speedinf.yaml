@@ -1,1 +1,0 @@
-speed: {constant_m_per_s: .inf}
