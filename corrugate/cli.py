@@ -22,6 +22,20 @@ app = typer.Typer(
 INPUT_ERROR_EXIT_CODE = 2
 
 
+def _print_version(value: bool) -> None:
+    if value:
+        from . import __version__
+
+        typer.echo(f"corrugate {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _options(version: bool = typer.Option(False, "--version", callback=_print_version, is_eager=True,
+                                          help="Print the version and exit.")):
+    """Rail corrugation initiation and growth (Jin, Wen, Wang et al., J. Sound Vib. 2005)."""
+
+
 def reports_input_errors(command):
     """Turn InputError into a one-line message and exit code 2."""
 
@@ -32,7 +46,7 @@ def reports_input_errors(command):
         try:
             return command(*args, **kwargs)
         except InputError as error:
-            typer.echo(f"error: {error}", err=True)
+            typer.echo("error: " + " ".join(str(error).split()), err=True)  # one line, whatever a library said
             raise typer.Exit(INPUT_ERROR_EXIT_CODE)
 
     return wrapper
@@ -48,7 +62,9 @@ def contact(
 ):
     """Solve one wheel-rail contact case: steady rolling or N transient steps."""
     from .contact.case import load_case, run_case, format_table, write_case_arrays
+    from .contact.solver import check_backend
 
+    check_backend(solver)
     case_model = load_case(case)
     result = run_case(case_model, solver=solver, output_path=output)
     if json_output:
@@ -111,10 +127,14 @@ def info(
 @app.command()
 @reports_input_errors
 def validate(scenario: Path = typer.Argument(..., help="Scenario YAML to check.")):
-    """Check a scenario file; prints `ok` or one line naming the bad field (exit code 2)."""
+    """Check a scenario file; prints `ok` or one line naming the bad field (exit code 2).
+
+    It makes every check `run` makes before the first passage (it builds the run, writing nothing)."""
     from .config import load_scenario
+    from .simulation import prepare
 
     model = load_scenario(scenario)
+    prepare(model)
     typer.echo(f"ok: {scenario} ({model.passages} passages, hash {model.sha256()[:12]})")
 
 
@@ -158,6 +178,26 @@ def plot(
 
 
 @app.command()
+@reports_input_errors
+def export(
+    results: Path = typer.Argument(..., help="Results file written by `corrugate run`."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", help="CSV file (default: standard output)."),
+    what: str = typer.Option("metrics", "--what", help="metrics (a row per passage), surface (the centre-line "
+                             "surface per passage) or load (the load history)."),
+    passages: Optional[str] = typer.Option(None, "--passages", help="Comma-separated passages (default: all; "
+                                           "0 = the initial surface, for surface)."),
+):
+    """Write per-passage metrics, the centre-line surface or the load history as CSV."""
+    from .export import export_csv, write_csv
+
+    text = export_csv(results, what, _passage_list(passages))
+    if output is None:
+        typer.echo(text, nl=False)
+    else:
+        typer.echo(f"wrote {write_csv(text, output)}", err=True)
+
+
+@app.command()
 def schema():
     """Print the JSON Schema of scenario files (for editor completion)."""
     import json
@@ -167,5 +207,19 @@ def schema():
     typer.echo(json.dumps(json_schema(), indent=2))
 
 
-def main() -> None:  # pragma: no cover - console entry point
-    app()
+def main(argv: Optional[list[str]] = None) -> None:
+    """The console entry point: as `app`, except that a bad option value, a missing argument or an
+    unknown command (click's usage errors, a box of several lines) is one line and exit code 2 too."""
+    args = sys.argv[1:] if argv is None else argv
+    if not args:
+        app(args=[], prog_name="corrugate")  # no arguments: the help, as before
+        return
+    try:
+        code = app(args=args, prog_name="corrugate", standalone_mode=False)
+    except Exception as error:
+        # click's UsageError (typer may carry its own copy of click): exit code 2 and format_message
+        if getattr(error, "exit_code", None) == INPUT_ERROR_EXIT_CODE and hasattr(error, "format_message"):
+            typer.echo("error: " + " ".join(error.format_message().split()), err=True)
+            sys.exit(INPUT_ERROR_EXIT_CODE)
+        raise
+    sys.exit(code if isinstance(code, int) else 0)

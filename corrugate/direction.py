@@ -59,11 +59,15 @@ def directed_setups(setup, n_rail_cells: int, signs) -> dict:
 
 def run_directed_passage(setups: dict, surface: np.ndarray, speed_m_per_s: float, sign: int, on_step=None):
     """One passage in direction `sign` over `surface` (ny, n); results in the rail's own frame."""
+    from .errors import PassageFailure
     from .passage import run_passage
 
     if sign == 1:
         return run_passage(setups[1], surface, speed_m_per_s, on_step=on_step)
-    result = run_passage(setups[-1], surface[::-1, ::-1].copy(), speed_m_per_s, on_step=on_step)
     length = surface.shape[1] * setups[-1].step_m
+    try:
+        result = run_passage(setups[-1], surface[::-1, ::-1].copy(), speed_m_per_s, on_step=on_step)
+    except PassageFailure as failure:  # where it failed, on the rail's own x
+        raise PassageFailure(length - failure.position_m, failure.cause) from None
     return dataclasses.replace(result, wear_m=result.wear_m[::-1, ::-1].copy(),
                                position_m=length - result.position_m, creep_force_N=-result.creep_force_N)

@@ -30,6 +30,9 @@ import numpy as np
 from . import defects
 from .errors import InputError
 
+#: kinds that are no rail-surface depth (they enter the dynamics only, see track_flexibility)
+DYNAMICS_ONLY_KINDS = ("sleeper_flexibility",)
+
 LCG_K = 13
 LCG_M = 2**LCG_K  # 8192
 
@@ -80,10 +83,10 @@ def roughness(nx_cells: int, ny: int, peak_to_valley_m: float, seed: int = 1,
 
 
 def scratch(x: np.ndarray, ny: int, length_m: float, depth_m: float, start_m: float) -> np.ndarray:
-    """A half-sine dip across the width, (ny, n)."""
-    s = (x - start_m) / length_m
-    along = np.where((s >= 0.0) & (s <= 1.0), depth_m * np.sin(np.pi * np.clip(s, 0.0, 1.0)), 0.0)
-    return np.broadcast_to(along, (ny, x.size)).copy()
+    """A half-sine dip across the width, (ny, n): the scratch of corrugate.dynamics.scratch_depth."""
+    from .dynamics.excitation import scratch_depth
+
+    return across_width(scratch_depth(x, start_m + 0.5 * length_m, length_m, depth_m), ny)
 
 
 def measured(path: Path, x: np.ndarray, ny: int, scale: float = 1.0, field: str = "file") -> np.ndarray:
@@ -95,6 +98,8 @@ def measured(path: Path, x: np.ndarray, ny: int, scale: float = 1.0, field: str 
         except Exception as error:  # noqa: BLE001 - any unreadable file is an input error
             raise InputError(field, f"cannot read {path.name} as NPY ({error})") from None
         data = np.asarray(data, dtype=float)
+        if not np.all(np.isfinite(data)):
+            raise InputError(field, f"{path.name} holds values that are not finite")
         if data.ndim == 1 and data.size == x.size:
             return scale * np.broadcast_to(data, (ny, x.size)).copy()
         if data.shape == (ny, x.size):
@@ -111,6 +116,8 @@ def measured(path: Path, x: np.ndarray, ny: int, scale: float = 1.0, field: str 
         raise InputError(field, f"CSV header must be x_m,depth_m or x_mm,depth_mm (got {','.join(header)})")
     if table.shape[1] != 2 or table.shape[0] < 2:
         raise InputError(field, "CSV needs two columns and at least two rows")
+    if not np.all(np.isfinite(table)):
+        raise InputError(field, f"{path.name} holds values that are not finite")
     xs = table[:, 0] * factors[header[0]]
     depth = table[:, 1] * factors[header[1]]
     if np.any(np.diff(xs) <= 0):
@@ -118,7 +125,7 @@ def measured(path: Path, x: np.ndarray, ny: int, scale: float = 1.0, field: str 
     if xs[0] > x[0] + 1e-12 or xs[-1] < x[-1] - 1e-12:
         raise InputError(field, f"profile covers {xs[0]:g}..{xs[-1]:g} m, the rail needs {x[0]:g}..{x[-1]:g} m")
     along = np.interp(x, xs, depth)
-    return scale * np.broadcast_to(along, (ny, x.size)).copy()
+    return scale * across_width(along, ny)
 
 
 def across_width(along: np.ndarray, ny: int) -> np.ndarray:
@@ -158,6 +165,8 @@ def initial_surface(scenario) -> np.ndarray:
         build = SURFACE_KINDS.get(item.kind)
         if build is not None:
             surface += build(item, x, y, scenario, f"irregularities.{i}")
+        elif item.kind not in DYNAMICS_ONLY_KINDS:
+            raise ValueError(f"irregularities.{i}: no rail surface is defined for kind {item.kind!r}")
     return surface
 
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .analysis import interior_slice, maximum_depth_line, sleeper_positions_m
+from .analysis import elements_x, interior_slice, maximum_depth_line, sleeper_positions_m
 from .atomic import atomic_output
 from .errors import InputError
 
@@ -112,7 +112,7 @@ def plot_load(ax, results, passages=None, label=None, surface=False):
         twin = ax.twinx()
         line = centre_line(results.initial_surface_depth_m)
         twin.plot(1e3 * results.x_m, 1e6 * line, "k--", lw=0.8, label="initial surface depth")
-        twin.set_ylabel("initial surface depth [um] (down = dip)")
+        twin.set_ylabel("initial surface depth [µm] (down = dip)")
         twin.invert_yaxis()
         twin.legend(fontsize="small", loc="upper right")
     return ax.figure
@@ -122,14 +122,14 @@ def plot_depth(ax, results, passages=None, label=None):
     """The maximum depth across the width at each x (interior of the rail), constant wear (its mean
     over the interior) removed, for each passage (0 = initial surface)."""
     name = label if label is not None else _label(results)
-    nx = int(results.attrs.get("elements_x", 21))
+    nx = elements_x(results)
     x = results.x_m
     sl = interior_slice(x.size, nx)
     for k in passages or default_passages(results, "depth"):
         line = maximum_depth_line(_surface(results, k))[sl]
         ax.plot(1e3 * x[sl], 1e6 * (line - line.mean()), lw=1.1, label=f"{name}, {_passage_name(k)}")
     ax.set_xlabel("x along the rail [mm] (rolling direction +x)")
-    ax.set_ylabel("maximum depth, constant wear removed [um] (down = deeper)")
+    ax.set_ylabel("maximum depth, constant wear removed [µm] (down = deeper)")
     if not ax.yaxis_inverted():  # once, also when more files are drawn on the same axes
         ax.invert_yaxis()
     if _has_sleeper_flexibility(results):
@@ -145,30 +145,34 @@ def plot_pattern(ax, results, passage=None, undulation=False, length_m=None, lev
     `length_m` limits the view to the first metres of the rail."""
     k = passage if passage is not None else default_passages(results, "pattern")[0]
     depth = _surface(results, k)
-    nx = int(results.attrs.get("elements_x", 21))
+    nx = elements_x(results)
     sl = interior_slice(results.x_m.size, nx)  # the worn ends (end effect) would swamp the colour scale
     x, y, depth = results.x_m[sl], results.y_m, depth[:, sl]
     if undulation:
         depth = depth - depth.mean(axis=1, keepdims=True)
     if length_m is not None:
         keep = x <= length_m
+        if keep.sum() < 2:
+            raise InputError("--length", f"{length_m:g} m shows fewer than two cells of the rail "
+                                         f"(the first interior cell is at {x[0]:g} m)")
         x, depth = x[keep], depth[:, keep]
     cs = ax.contourf(1e3 * x, 1e3 * y, 1e6 * depth, levels=levels, cmap="viridis")
-    ax.figure.colorbar(cs, ax=ax, label="depth [um]" + (" (row mean removed)" if undulation else ""))
+    ax.figure.colorbar(cs, ax=ax, label="depth [µm]")  # short: a pattern panel is 2.4 inches tall
     ax.set_xlabel("x along the rail [mm]")
     ax.set_ylabel("y across [mm]")
-    ax.set_title(f"{_label(results)}: {_passage_name(k)}", fontsize="medium")
+    ax.set_title(f"{_label(results)}: {_passage_name(k)}" + (", row mean removed" if undulation else ""),
+                 fontsize="medium")
     return ax.figure
 
 
 def plot_evolution(ax, results, label=None, drift_ax=None):
-    """Peak-to-trough depth [um] (solid, left axis) and drift from the initial surface [mm] (dashed,
+    """Peak-to-trough depth [µm] (solid, left axis) and drift from the initial surface [mm] (dashed,
     `drift_ax`, a twin axis made if not given) against passage."""
     from .analysis import drift_series_m, peak_to_trough_m
 
     name = label if label is not None else _label(results)
     k = np.arange(1, results.complete_passages + 1)
-    initial = peak_to_trough_m(results.initial_surface_depth_m, int(results.attrs.get("elements_x", 21)))
+    initial = peak_to_trough_m(results.initial_surface_depth_m, elements_x(results))
     line, = ax.plot(np.r_[0, k], 1e6 * np.r_[initial, results["peak_to_trough_m"]], lw=1.2,
                     marker="o", ms=2, label=f"{name}: depth")
     if drift_ax is None:
@@ -178,7 +182,7 @@ def plot_evolution(ax, results, label=None, drift_ax=None):
         drift_ax.plot(np.r_[0, k], 1e3 * np.r_[0.0, drift], ls="--", lw=1, color=line.get_color(),
                       label=f"{name}: drift")
     ax.set_xlabel("wheel passage k [-]")
-    ax.set_ylabel("peak-to-trough depth [um] (solid)")
+    ax.set_ylabel("peak-to-trough depth [µm] (solid)")
     drift_ax.set_ylabel("drift [mm] (dashed; + = rolling direction)")
     ax.legend(fontsize="small", loc="lower left")
     return ax.figure
@@ -231,8 +235,11 @@ def save_figure(results_paths, kind: str, output_path, passages=None, max_freque
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from .bounds import require_positive_finite
     from .store import open_results
 
+    require_positive_finite("--max-frequency", max_frequency_Hz)
+    require_positive_finite("--length", length_m)
     if kind not in KINDS:
         raise InputError("kind", f"unknown figure {kind!r}; allowed: {', '.join(KINDS)}")
     output_path = Path(output_path)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .analysis import dominant_wavelength_m, surface_drift_m
+from .analysis import dominant_wavelength_m, elements_x, surface_drift_m
 from .dynamics.spectrum import spectrum_peaks
 from .initiation import initiation_summary, rolling_directions
 from .store import open_results
@@ -15,7 +15,7 @@ def info_summary(path, n_peaks: int = 5) -> dict:
     r = open_results(path)
     a = r.attrs
     per_passage = []
-    nx = int(a.get("elements_x", 21))
+    nx = elements_x(r)
     dx = float(r.x_m[1] - r.x_m[0]) if r.x_m.size > 1 else 0.0
     wavelength = dominant_wavelength_m(r.initial_surface_depth_m, nx, dx) if dx else None
     directions = rolling_directions(r)
@@ -78,7 +78,7 @@ def format_info(summary: dict) -> str:
         f"rail grid {g['cells_across']} x {g['cells_along']} cells of {1e3 * (g['cell_length_m'] or 0):.3g} mm "
         f"({g['analysed_length_m']:.4g} m), {summary['steps_per_passage']} contact steps per passage",
         "",
-        f"{'k':>4} {'dir':>3} {'speed m/s':>10} {'p-t depth um':>13} {'mean wear nm':>13} {'work J':>10} "
+        f"{'k':>4} {'dir':>3} {'speed m/s':>10} {'p-t depth µm':>13} {'mean wear nm':>13} {'work J':>10} "
         f"{'dP max/min kN':>16} {'drift mm':>9}  spectral peaks Hz",
     ]
     for p in summary["passages"]:

@@ -12,54 +12,68 @@ from typing import Literal, Optional
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, Field, ValidationError, model_validator
 
 from ..atomic import atomic_output
+from ..bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, RADIUS_RANGE_M, SHEAR_MODULUS_RANGE_PA,
+                      SPIN_LIMIT_PER_M, CreepageRatio, FrictionCoefficient, PoissonRatio, SpeedMPerS,
+                      require_memory)
 from ..errors import InputError, from_validation_error
 from .grid import ContactGrid, Creepage, Material
 from .rolling import RollingStep, TransientRolling, quadratic_gap
+from .solution import SolverDidNotConverge
 from .solver import make_solver
 
 MM = 1e-3
 MPA = 1e6
+#: A or B of the gap for the smallest radius a surface may have (corrugate.bounds.RADIUS_RANGE_M)
+MAX_CURVATURE_PER_MM = 1.0 / (2 * RADIUS_RANGE_M[0] / MM)
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = INPUT_MODEL_CONFIG
 
 
 class GridSpec(_Strict):
-    nx: int = Field(21, ge=1, description="elements along the rolling direction")
-    ny: int = Field(21, ge=1, description="elements across the rail")
-    dx_mm: float = Field(0.8, gt=0, description="element length along x [mm] (also the rolling step)")
-    dy_mm: float = Field(0.8, gt=0, description="element width along y [mm]")
+    nx: int = Field(21, ge=1, le=MAX_CONTACT_ELEMENTS, description="elements along the rolling direction")
+    ny: int = Field(21, ge=1, le=MAX_CONTACT_ELEMENTS, description="elements across the rail")
+    dx_mm: float = Field(0.8, ge=1e-3, le=50, description="element length along x [mm] (also the rolling step)")
+    dy_mm: float = Field(0.8, ge=1e-3, le=50, description="element width along y [mm]")
+
+    @model_validator(mode="after")
+    def _not_too_many(self):
+        if self.nx * self.ny > MAX_CONTACT_ELEMENTS:
+            raise ValueError(f"nx x ny = {self.nx * self.ny} elements are more than {MAX_CONTACT_ELEMENTS} "
+                             f"(the influence matrix grows with their square)")
+        return self
 
 
 class MaterialSpec(_Strict):
-    shear_modulus_MPa: float = Field(78125.0, gt=0)
-    poisson: float = Field(0.3, gt=-1.0, lt=0.5)
+    shear_modulus_MPa: float = Field(78125.0, ge=SHEAR_MODULUS_RANGE_PA[0] / MPA, le=SHEAR_MODULUS_RANGE_PA[1] / MPA)
+    poisson: PoissonRatio = 0.3
 
 
 class GapSpec(_Strict):
-    A_per_mm: float = Field(1.0 / (2 * 420.0), ge=0, description="h = A x^2 + B y^2: 1/(2 R_x)")
-    B_per_mm: float = Field(1.0 / (2 * 300.0), ge=0, description="1/(2 R_y)")
+    A_per_mm: float = Field(1.0 / (2 * 420.0), ge=0, le=MAX_CURVATURE_PER_MM,
+                            description="h = A x^2 + B y^2: 1/(2 R_x)")
+    B_per_mm: float = Field(1.0 / (2 * 300.0), ge=0, le=MAX_CURVATURE_PER_MM, description="1/(2 R_y)")
     extra_mm: Optional[str] = Field(None, description=".npy file: extra gap, (ny, nx) or (steps, ny, nx) [mm]")
 
 
 class CreepageSpec(_Strict):
-    longitudinal: float = 0.0
-    lateral: float = 0.0
-    spin_per_mm: float = 0.0
+    longitudinal: CreepageRatio = 0.0
+    lateral: CreepageRatio = 0.0
+    spin_per_mm: float = Field(0.0, ge=-SPIN_LIMIT_PER_M * MM, le=SPIN_LIMIT_PER_M * MM)
 
 
 class ContactCase(_Strict):
     grid: GridSpec = GridSpec()
     material: MaterialSpec = MaterialSpec()
-    friction: float = Field(0.3, gt=0)
+    friction: FrictionCoefficient = 0.3
     gap: GapSpec = GapSpec()
     normal_force_N: float = Field(..., gt=0)
     creepage: CreepageSpec = CreepageSpec()
-    speed_m_per_s: float = Field(22.222, gt=0)
+    speed_m_per_s: SpeedMPerS = 22.222
     mode: Literal["steady", "transient"] = "steady"
     steps: Optional[int] = Field(None, ge=1, description="number of transient steps")
     start: Literal["zero", "steady"] = Field("zero", description="tangential state before the first transient step")
@@ -68,6 +82,9 @@ class ContactCase(_Strict):
     def _steps_for_transient(self):
         if self.mode == "transient" and self.steps is None:
             raise ValueError("steps: required when mode is transient")
+        # pressure, stick and two tangential fields of every step are kept for the output
+        require_memory("steps", 8.0 * 6 * (self.steps or 1) * self.grid.nx * self.grid.ny,
+                       f"{self.steps} steps on {self.grid.nx} x {self.grid.ny} elements")
         return self
 
 
@@ -97,18 +114,18 @@ class CaseResult:
 def load_case(path: Path) -> ContactCase:
     """Read and validate a case file; problems become one-line InputErrors naming the field."""
     path = Path(path)
+    if not path.is_file():
+        raise InputError(str(path), "no such file")
     try:
         raw = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise InputError(str(path), "no such file")
-    except yaml.YAMLError as error:
-        raise InputError(str(path), f"not valid YAML ({str(error).splitlines()[0]})")
+    except (yaml.YAMLError, UnicodeDecodeError) as error:
+        raise InputError(str(path), f"not valid YAML ({str(error).splitlines()[0]})") from None
     if not isinstance(raw, dict):
         raise InputError(str(path), "must be a YAML mapping of keys to values")
     try:
         case = ContactCase.model_validate(raw)
     except ValidationError as error:
-        raise from_validation_error(error, str(path))
+        raise from_validation_error(error, str(path), raw) from None
     if case.gap.extra_mm is not None:
         extra = Path(case.gap.extra_mm)
         case.gap.extra_mm = str(extra if extra.is_absolute() else (path.parent / extra))
@@ -124,6 +141,8 @@ def _extra_gap(case: ContactCase, n_steps: int) -> np.ndarray:
         extra = np.load(case.gap.extra_mm) * MM
     except (OSError, ValueError) as error:
         raise InputError("gap.extra_mm", f"cannot read {case.gap.extra_mm} ({error})")
+    if not np.all(np.isfinite(extra)):
+        raise InputError("gap.extra_mm", f"{case.gap.extra_mm} holds values that are not finite")
     if extra.shape == shape:
         return np.broadcast_to(extra, (n_steps,) + shape)
     if extra.shape == (n_steps,) + shape:
@@ -132,7 +151,15 @@ def _extra_gap(case: ContactCase, n_steps: int) -> np.ndarray:
 
 
 def run_case(case: ContactCase, solver: str = "fast", output_path: Path | None = None) -> CaseResult:
-    """Solve the case; check the output location first so that nothing is computed in vain."""
+    """Solve the case; check the output location first so that nothing is computed in vain. A solver
+    that does not converge is reported as one line (InputError "contact solver")."""
+    try:
+        return _solve_case(case, solver, output_path)
+    except (SolverDidNotConverge, np.linalg.LinAlgError) as error:
+        raise InputError("contact solver", str(error)) from None
+
+
+def _solve_case(case: ContactCase, solver: str, output_path: Path | None) -> CaseResult:
     if output_path is not None and not Path(output_path).resolve().parent.is_dir():
         raise InputError("--output", f"directory {Path(output_path).parent} does not exist")
     g = case.grid
