@@ -31,3 +31,10 @@ def open_results(path):
     from .store import open_results as _open
 
     return _open(path)
+
+
+def open_sweep(directory):
+    """A sweep's per-passage metrics as an xarray Dataset (see corrugate.sweep.open_sweep)."""
+    from .sweep import open_sweep as _open
+
+    return _open(directory)

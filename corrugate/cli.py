@@ -157,6 +157,40 @@ def plot(
     typer.echo(f"wrote {path}", err=True)
 
 
+# --- sweeps and growth maps on Dask (issue 9) ----------------------------------------------------
+
+
+@app.command()
+@reports_input_errors
+def sweep(
+    sweep_file: Path = typer.Argument(..., help="Sweep YAML: base scenario, vary (dotted paths), mode."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", help="Output folder (default runs/SWEEP_NAME)."),
+    workers: Optional[int] = typer.Option(None, "--workers", help="Local worker processes (default: the cores)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="An existing Dask scheduler, tcp://HOST:PORT."),
+    resume: bool = typer.Option(False, "--resume", help="Skip the complete points, resume the partial ones."),
+    no_progress: bool = typer.Option(False, "--no-progress", help="No progress bar."),
+):
+    """Run every point of a parameter sweep on Dask; DIR/<point>.h5 each and the manifest DIR/sweep.csv."""
+    from .engine import dask_client
+    from .progress import points_progress
+    from .sweep import MANIFEST, load_sweep, plan, run_sweep
+
+    points = load_sweep(sweep_file)
+    directory = output if output is not None else Path("runs") / sweep_file.stem
+    if output is None:
+        directory.mkdir(parents=True, exist_ok=True)
+    plan(points, directory, resume)
+    with dask_client(workers, scheduler) as client, points_progress(enabled=not no_progress) as progress:
+        run_sweep(points, directory, client, resume=resume, progress=progress)
+    failed = [p for p in points.points if p.status == "failed"]
+    for p in failed:
+        typer.echo(f"point {p.name} failed: {p.error}", err=True)
+    typer.echo(f"wrote {directory / MANIFEST} ({len(points.points) - len(failed)} of {len(points.points)} "
+               "points done)", err=True)
+    if failed:
+        raise typer.Exit(1)
+
+
 @app.command()
 def schema():
     """Print the JSON Schema of scenario files (for editor completion)."""

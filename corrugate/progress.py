@@ -38,21 +38,42 @@ class RichProgress(Progress):
         self.bar.update(self.passage_task, completed=k + 1)
 
 
+def _make_bar():
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress as Bar, TextColumn, TimeElapsedColumn
+
+    return Bar(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+               console=Console(stderr=True), transient=False)
+
+
 @contextmanager
 def make_progress(enabled: bool = True):
     if not enabled:
         yield Progress()
         return
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress as Bar, TextColumn, TimeElapsedColumn
-
-    def make_bar():
-        return Bar(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                   console=Console(stderr=True), transient=False)
-
-    progress = RichProgress(make_bar)
+    progress = RichProgress(_make_bar)
     try:
         yield progress
     finally:
         if progress.bar is not None:
             progress.bar.stop()
+
+
+@contextmanager
+def points_progress(enabled: bool = True):
+    """A bar over the passages of a sweep's points (corrugate.sweep.run_sweep's progress callback)."""
+    if not enabled:
+        yield None
+        return
+    bar = _make_bar()
+    task = bar.add_task("points", total=None)
+    bar.start()
+
+    def update(passages_done: int, passages: int, points_done: int, points: int) -> None:
+        bar.update(task, completed=passages_done, total=passages,
+                   description=f"points {points_done}/{points}, passages")
+
+    try:
+        yield update
+    finally:
+        bar.stop()

@@ -316,3 +316,13 @@ class Results:
 
 def open_results(path: str | Path) -> Results:
     return Results(path)
+
+
+def complete_passages(path: str | Path) -> int:
+    """How many passages of a results file (finished or partial) are marked complete; 0 if there is
+    no readable file (yet). Reads only the markers, so that a sweep can poll its points' files."""
+    try:
+        with h5py.File(path, "r", locking=False) as f:
+            return _complete_prefix(f["passage_complete"][...])
+    except (OSError, KeyError):
+        return 0
