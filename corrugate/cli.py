@@ -192,6 +192,53 @@ def sweep(
 
 
 @app.command()
+@reports_input_errors
+def growth(
+    scenario: Path = typer.Argument(..., help="Scenario YAML: the track and rail the probe passages run on."),
+    wavelengths: str = typer.Option("0.04:0.2:17", "--wavelengths", help="Wavelengths [m]: a,b,c or START:STOP:NUM."),
+    speeds: Optional[str] = typer.Option(None, "--speeds", help="Speeds [m/s]: a,b,c or START:STOP:NUM "
+                                         "(default: the scenario's constant speed)."),
+    probe_amplitude: Optional[float] = typer.Option(None, "--probe-amplitude", help="Probe b0 of Eq. (20) [m] "
+                                                    "(default 0.5e-6, Sec. 4.1)."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", help="Growth file (HDF5, dims speed x wavelength)."),
+    json_output: bool = typer.Option(False, "--json", help="Print the rates as one JSON object on stdout."),
+    workers: Optional[int] = typer.Option(None, "--workers", help="Local worker processes (default: the cores)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="An existing Dask scheduler, tcp://HOST:PORT."),
+    no_progress: bool = typer.Option(False, "--no-progress", help="No progress bar."),
+):
+    """Growth rate and drift per passage for each (speed, wavelength): one probe passage of the full model each."""
+    from .config import load_scenario
+    from .engine import dask_client
+    from .errors import InputError
+    from .growth import DEFAULT_PROBE_AMPLITUDE_M, LINEARITY_TOLERANCE, growth_map, parse_values, plan_tasks, write_growth
+    from .progress import points_progress
+    from .simulation import check_output_path
+
+    if output is not None:
+        output = check_output_path(output)
+    model = load_scenario(scenario)
+    speed_list = parse_values(speeds, "--speeds")
+    if speed_list is None:
+        if model.speed.constant_m_per_s is None:
+            raise InputError("--speeds", "the scenario has a traffic mix: give the speeds")
+        speed_list = [float(model.speed.constant_m_per_s)]
+    wavelength_list = parse_values(wavelengths, "--wavelengths")
+    amplitude = DEFAULT_PROBE_AMPLITUDE_M if probe_amplitude is None else probe_amplitude
+    plan_tasks(model, speed_list, wavelength_list, amplitude)
+    with dask_client(workers, scheduler) as client, points_progress(enabled=not no_progress) as progress:
+        result = growth_map(model, speed_list, wavelength_list, client, amplitude, progress=progress)
+    worst = float(result.linearity_relative_change.max())
+    typer.echo(f"linearity: halving the probe changes H by at most {worst:.2%} (tolerance "
+               f"{LINEARITY_TOLERANCE:.0%}){'' if worst <= LINEARITY_TOLERANCE else ': NOT LINEAR'}", err=True)
+    if output is not None:
+        typer.echo(f"wrote {write_growth(output, result, model, command_line=' '.join(sys.argv))}", err=True)
+    if json_output:
+        import json
+
+        typer.echo(json.dumps(result.summary()))
+
+
+@app.command()
 def schema():
     """Print the JSON Schema of scenario files (for editor completion)."""
     import json

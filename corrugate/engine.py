@@ -42,7 +42,7 @@ def dask_client(workers: Optional[int] = None, scheduler: Optional[str] = None) 
     n = default_workers() if workers is None else workers
     if n < 1:
         raise InputError("--workers", f"must be at least 1 (got {n})")
-    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
             Client(cluster) as client:
         yield client
 

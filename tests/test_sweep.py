@@ -14,6 +14,7 @@ from typer.testing import CliRunner
 
 import corrugate
 from corrugate.cli import app
+from dask_cluster import client, scheduler_address  # noqa: F401 - the session's cluster
 from corrugate.config import scenario_from_dict
 from corrugate.errors import InputError
 from corrugate.sweep import load_sweep, run_sweep, set_dotted
@@ -27,13 +28,6 @@ base:
   dynamics: {overrides: {rail_mode_count: 30}}
 """
 
-
-@pytest.fixture(scope="module")
-def client():
-    from corrugate.engine import dask_client
-
-    with dask_client(workers=2) as c:
-        yield c
 
 
 def write(path: Path, text: str) -> Path:
@@ -56,14 +50,15 @@ def test_dotted_paths_set_list_items_and_create_mappings():
         set_dotted(data, "irregularities.1.wavelength_m", 0.1)
 
 
-def test_product_sweep_with_a_failing_point_through_the_cli(tmp_path):
+def test_product_sweep_with_a_failing_point_through_the_cli(tmp_path, client):
     """Product of 2 wear scales x 2 loads: 4 points; the 6x static load makes the contact area reach the
     edge of the 21 x 21 grid at run time, so those two points fail with that one line, the others go on."""
     sweep = write(tmp_path / "s.yaml", BASE + "vary:\n  wear.scale: [1.0, 2.0]\n"
                   "  dynamics.static_wheel_load_N: [102900.0, 600000.0]\n")
     out = tmp_path / "out"
     out.mkdir()
-    result = runner.invoke(app, ["sweep", str(sweep), "-o", str(out), "--workers", "2", "--no-progress"])
+    result = runner.invoke(app, ["sweep", str(sweep), "-o", str(out), "--scheduler", scheduler_address(client),
+                                 "--no-progress"])
     assert result.exit_code == 1, result.stderr
     table = rows(out)
     assert [r["point"] for r in table] == ["p0", "p1", "p2", "p3"]

@@ -1,0 +1,111 @@
+"""Growth-rate maps (issue 9): the fit and the sign conventions on synthetic profiles, the prediction
+of a shortened Sec. 4.1 time-domain run, linearity, and `corrugate growth` (--json, -o, bad input)."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import corrugate
+from corrugate.analysis import drift_m
+from corrugate.cli import app
+from dask_cluster import client, scheduler_address  # noqa: F401 - the session's cluster
+from corrugate.config import scenario_from_dict
+from corrugate.growth import LINEARITY_TOLERANCE, growth_map, interior_line, open_growth, wavelength_component
+from corrugate.reproduction import periodic
+
+runner = CliRunner()
+
+# Sec. 4.1's track (jin2005_fig5, wear scale 100, ends held) shortened to 0.3 m of rail and 0.5 m of run-in
+TRACK = {"passages": 5, "rail": {"analysed_length_m": 0.3, "run_in_length_m": 0.5, "ends_seen_by_dynamics": "held"},
+         "wear": {"scale": 100}, "dynamics": {"parameter_set": "jin2005_fig5"}}
+WAVELENGTH_M = 0.04
+
+
+
+def test_the_fit_recovers_a_sinusoid_over_a_non_integer_number_of_wavelengths():
+    x = (np.arange(700) + 0.5) * 0.8e-3          # 0.56 m: 7.0 wavelengths of 80 mm, 4.67 of 120 mm
+    wavelength = 0.12
+    k = 2 * math.pi / wavelength
+    c = 3e-7 * np.exp(0.7j)
+    line = (c * np.exp(1j * k * x)).real + 1e-5 + 4e-8 * np.cos(2 * k * x + 0.3)
+    # exact up to round-off (1e-12 relative): the model holds the constant and the second harmonic
+    assert abs(wavelength_component(line, x, wavelength) - c) < 1e-12 * abs(c)
+
+
+def test_growth_and_drift_follow_the_analysis_conventions():
+    """A profile scaled by (1 + g) and shifted by d: H = after / before - 1 gives back g and d, and d has
+    the sign of corrugate.analysis.drift_m (after(x) ~ before(x - d), + in the rolling direction)."""
+    from corrugate.growth import GrowthMap
+
+    dx, wavelength, g, d = 0.8e-4, 0.08, -8e-4, 3e-4
+    x = (np.arange(4000) + 0.5) * dx
+    before = 1e-6 * np.cos(2 * math.pi * x / wavelength)
+    after = (1 + g) * 1e-6 * np.cos(2 * math.pi * (x - d) / wavelength)
+    h = wavelength_component(after, x, wavelength) / wavelength_component(before, x, wavelength) - 1.0
+    m = GrowthMap(np.array([22.0]), np.array([wavelength]), np.array([[h]]), np.array([[h]]), 1e-6, 0.028)
+    assert m.relative_growth_per_passage[0, 0] == pytest.approx(g, rel=1e-9)
+    assert m.drift_m_per_passage[0, 0] == pytest.approx(d, rel=1e-9)
+    # the analysis module's cross-correlation drift (a sub-cell parabola fit: within a tenth of a cell)
+    assert drift_m(before, after, dx, 0.5 * wavelength) == pytest.approx(d, abs=0.1 * dx)
+
+
+def test_growth_rate_predicts_a_shortened_sec4_1_run_and_is_linear(tmp_path, client):
+    """The 40 mm case of Sec. 4.1 on 0.3 m of rail, 5 passages of the time-domain model, against the
+    growth rate of one probe passage per amplitude. The issue's bars: the relative depth change per
+    passage (peak to trough, as `python -m corrugate.reproduction` fits it) within 10 %, the drift per
+    passage within 20 %; and halving the probe changes H by less than LINEARITY_TOLERANCE."""
+    run = corrugate.run(scenario_from_dict({**TRACK, "irregularities": [
+        {"kind": "periodic", "wavelength_m": WAVELENGTH_M, "width_m": 0.028, "amplitude_m": 0.5e-6}]}),
+        tmp_path / "run.h5")
+    measured = periodic(run)
+    rates = growth_map(scenario_from_dict(TRACK), [22.222], [WAVELENGTH_M], client)
+    g = rates.relative_growth_per_passage[0, 0]
+    d = rates.drift_m_per_passage[0, 0]
+    assert g < 0 and d < 0, "40 mm levels out and drifts against the rolling direction (REPRODUCTION.md)"
+    assert -g == pytest.approx(measured["relative_fall_per_passage"], rel=0.10)
+    assert d == pytest.approx(1e-6 * measured["drift_per_passage_um"], rel=0.20)
+    assert rates.linearity_relative_change[0, 0] < LINEARITY_TOLERANCE
+    # the first passage of the run is the probe passage itself (same b0): its fitted component changes by
+    # 1 + H (0.5 % of H: the reference passage without probe is the only difference)
+    z, x = interior_line(run.initial_surface_depth_m, run.x_m, 21)
+    s1, _ = interior_line(run["surface_depth_m"][0], run.x_m, 21)
+    first = wavelength_component(s1, x, WAVELENGTH_M) / wavelength_component(z, x, WAVELENGTH_M) - 1.0
+    assert abs(first - rates.ratio[0, 0]) < 0.005 * abs(rates.ratio[0, 0])
+
+
+def test_growth_cli_json_and_file(tmp_path, client):
+    scenario = tmp_path / "track.yaml"
+    scenario.write_text("passages: 1\nrail: {analysed_length_m: 0.1, run_in_length_m: 0.1}\n"
+                        "dynamics: {overrides: {rail_mode_count: 30}}\n")
+    out = tmp_path / "growth.h5"
+    result = runner.invoke(app, ["growth", str(scenario), "--wavelengths", "0.05", "--speeds", "20:25:2",
+                                 "--scheduler", scheduler_address(client), "--json", "-o", str(out), "--no-progress"])
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["speed_m_per_s"] == [20.0, 25.0] and data["wavelength_m"] == [0.05]
+    assert np.shape(data["relative_growth_per_passage"]) == (2, 1) == np.shape(data["drift_m_per_passage"])
+    assert "linearity: halving the probe changes H by at most" in result.stderr
+    ds = open_growth(out)
+    assert ds["relative_growth_per_passage"].dims == ("speed", "wavelength")
+    assert ds["relative_growth_per_passage"].values.tolist() == data["relative_growth_per_passage"]
+    assert ds["speed_m_per_s"].values.tolist() == [20.0, 25.0]
+
+
+@pytest.mark.parametrize("args, field", [
+    (["--wavelengths", "0.001"], "--wavelengths"),
+    (["--wavelengths", "a:b"], "--wavelengths"),
+    (["--speeds", "-3"], "--speeds"),
+    (["--wavelengths", "0.5"], "--wavelengths"),
+])
+def test_growth_bad_options_exit_2_with_one_line(tmp_path, args, field):
+    scenario = tmp_path / "track.yaml"
+    scenario.write_text("passages: 1\nrail: {analysed_length_m: 0.1, run_in_length_m: 0.1}\n")
+    result = runner.invoke(app, ["growth", str(scenario), *args, "--workers", "1", "--no-progress"])
+    assert result.exit_code == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"error: {field}:"), lines
