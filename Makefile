@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: venv demo test bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale
+.PHONY: venv demo test bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale growth
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,9 +28,10 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/contact.py
 	$(BIN)/python benchmarks/dynamics.py
 	$(BIN)/python benchmarks/passage.py
+	$(BIN)/python benchmarks/sweep.py
 
 clean:
-	rm -rf $(VENV) runs/*.h5 runs/paper runs/checks
+	rm -rf $(VENV) runs/*.h5 runs/paper runs/checks runs/growth
 
 # --- the paper (issue 5, REPRODUCTION.md): data targets (runs/paper/*.h5) are real files, so that a
 # figure target never recomputes a run; `make -j2 paper` runs two scenarios at a time.
@@ -174,3 +175,19 @@ $(FIG)/fig25_pattern_pinned_pinned.png: $(PAPER)/sec4_3_pinned_pinned.h5 | $(FIG
 	$(PLOT) $< pattern -o $@ --passages 20 --undulation
 $(FIG)/fig26_depth_pinned_pinned.png: $(PAPER)/sec4_3_pinned_pinned.h5 | $(FIG)
 	$(PLOT) $< depth -o $@ --passages 1,5,20
+
+# growth rates (issue 9, docs/growth.md): the Sec. 4.1 track at the four Sec. 4.1 wavelengths at 22.222 m/s,
+# compared with the 100-passage runs, and a map at 60-100 km/h; probe passages on a LocalCluster of 2 workers
+GROWTH := runs/growth
+GROWTH_RUN := $(BIN)/corrugate growth configs/growth/sec4_1_track.yaml --workers 2 --no-progress
+$(GROWTH):
+	mkdir -p $@
+$(GROWTH)/sec4_1_wavelengths.h5: configs/growth/sec4_1_track.yaml | $(BIN)/corrugate $(GROWTH)
+	$(GROWTH_RUN) --speeds 22.222 --wavelengths 0.04,0.08192,0.12,0.18696 -o $@
+$(GROWTH)/sec4_1_map.h5: configs/growth/sec4_1_track.yaml | $(BIN)/corrugate $(GROWTH)
+	$(GROWTH_RUN) --speeds 16.6667:27.7778:9 --wavelengths 0.03:0.3:28 -o $@
+$(GROWTH)/validation.json: $(GROWTH)/sec4_1_wavelengths.h5 $(foreach w,$(P41),$(PAPER)/sec4_1_periodic_$(w).h5)
+	$(BIN)/python -m corrugate.growth_check $^ -o $@
+$(GROWTH)/growth_map.png: $(GROWTH)/sec4_1_map.h5
+	$(PLOT) $< growth -o $@
+growth: $(GROWTH)/validation.json $(GROWTH)/growth_map.png

@@ -136,7 +136,7 @@ def _passage_list(text: Optional[str]) -> Optional[list[int]]:
 @reports_input_errors
 def plot(
     results: Path = typer.Argument(..., help="Results file written by `corrugate run`."),
-    kind: str = typer.Argument(..., help="spectrum, load, depth, pattern, evolution, speeds or flexibility."),
+    kind: str = typer.Argument(..., help="spectrum, load, depth, pattern, evolution, speeds, flexibility or growth (a growth file)."),
     output: Optional[Path] = typer.Option(None, "-o", "--output", help="Figure file: .png, .pdf or .svg "
                                           "(default FILE_KIND.png beside the results file)."),
     passages: Optional[str] = typer.Option(None, "--passages", help="Comma-separated passages, e.g. 1,10,50,100 "

@@ -10,6 +10,7 @@ Kinds (the figure types of Jin, Wen, Wang et al. 2005; `corrugate plot FILE KIND
 - `evolution`    peak-to-trough depth and drift against passage (Fig. 9's trend, conclusion 1)
 - `speeds`       histogram of the passage speeds (Fig. 17)
 - `flexibility`  static track flexibility FL(x) over sleeper spans from the dynamics module (Fig. 19)
+- `growth`       a growth file's rate against wavelength and its speed x wavelength map (corrugate.growth_plot)
 
 Passage 0 means the initial surface (for `pattern` and `depth`). Every function takes the `ax` to draw
 on, labels the axes with units and returns `ax.figure`; none changes matplotlib's global style.
@@ -231,14 +232,18 @@ def save_figure(results_paths, kind: str, output_path, passages=None, max_freque
 
     from .store import open_results
 
-    if kind not in KINDS:
-        raise InputError("kind", f"unknown figure {kind!r}; allowed: {', '.join(KINDS)}")
+    if kind not in KINDS + ("growth",):
+        raise InputError("kind", f"unknown figure {kind!r}; allowed: {', '.join(KINDS + ('growth',))}")
     output_path = Path(output_path)
     if output_path.suffix.lower() not in (".png", ".pdf", ".svg"):
         raise InputError("--output", f"expected a .png, .pdf or .svg file (got {output_path.name})")
     if not output_path.parent.is_dir():
         raise InputError("--output", f"directory {output_path.parent} does not exist")
     paths = [Path(p) for p in results_paths]
+    if kind == "growth":  # a growth file of `corrugate growth -o` (corrugate.growth_plot)
+        from .growth_plot import save_growth_figure
+
+        return save_growth_figure(paths, output_path, dpi)
     if len(paths) > 1 and kind not in OVERLAY_KINDS:
         raise InputError("--with", f"{kind} draws one file; overlays work for {', '.join(OVERLAY_KINDS)}")
     for p in paths:

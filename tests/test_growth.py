@@ -83,17 +83,26 @@ def test_growth_cli_json_and_file(tmp_path, client):
     scenario.write_text("passages: 1\nrail: {analysed_length_m: 0.1, run_in_length_m: 0.1}\n"
                         "dynamics: {overrides: {rail_mode_count: 30}}\n")
     out = tmp_path / "growth.h5"
-    result = runner.invoke(app, ["growth", str(scenario), "--wavelengths", "0.05", "--speeds", "20:25:2",
+    result = runner.invoke(app, ["growth", str(scenario), "--wavelengths", "0.05", "--speeds", "20:25:3",
                                  "--scheduler", scheduler_address(client), "--json", "-o", str(out), "--no-progress"])
     assert result.exit_code == 0, result.stderr
     data = json.loads(result.stdout)
-    assert data["speed_m_per_s"] == [20.0, 25.0] and data["wavelength_m"] == [0.05]
-    assert np.shape(data["relative_growth_per_passage"]) == (2, 1) == np.shape(data["drift_m_per_passage"])
+    assert data["speed_m_per_s"] == [20.0, 22.5, 25.0] and data["wavelength_m"] == [0.05]
+    assert np.shape(data["relative_growth_per_passage"]) == (3, 1) == np.shape(data["drift_m_per_passage"])
     assert "linearity: halving the probe changes H by at most" in result.stderr
     ds = open_growth(out)
     assert ds["relative_growth_per_passage"].dims == ("speed", "wavelength")
     assert ds["relative_growth_per_passage"].values.tolist() == data["relative_growth_per_passage"]
-    assert ds["speed_m_per_s"].values.tolist() == [20.0, 25.0]
+    assert ds["speed_m_per_s"].values.tolist() == [20.0, 22.5, 25.0]
+    # the model's two track frequencies for the map's lambda = v / f lines (30 rail modes: 128 and 352 Hz)
+    assert len(json.loads(ds.attrs["natural_frequencies_Hz"])) == 2
+
+    figure = tmp_path / "growth.png"
+    drawn = runner.invoke(app, ["plot", str(out), "growth", "-o", str(figure)])
+    assert drawn.exit_code == 0, drawn.stderr
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    wrong = runner.invoke(app, ["plot", str(out), "depth", "-o", str(tmp_path / "d.png")])
+    assert wrong.exit_code == 2 and "not a corrugate results file" in wrong.stderr
 
 
 @pytest.mark.parametrize("args, field", [
@@ -109,3 +118,21 @@ def test_growth_bad_options_exit_2_with_one_line(tmp_path, args, field):
     assert result.exit_code == 2
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"error: {field}:"), lines
+
+
+def test_shipped_growth_scenario_and_sweep_validate():
+    """configs/growth/sec4_1_track.yaml is the Sec. 4.1 track without irregularity (same physics keys as
+    the Sec. 4.1 runs it is compared with); configs/sweeps/sec4_1_speeds.yaml expands to its 4 points."""
+    from pathlib import Path
+
+    from corrugate.config import load_scenario
+    from corrugate.sweep import load_sweep
+
+    root = Path(__file__).resolve().parents[1]
+    track = load_scenario(root / "configs/growth/sec4_1_track.yaml").canonical()
+    run = load_scenario(root / "configs/paper/sec4_1_periodic_81_92mm.yaml").canonical()
+    for key in ("speed", "rail", "contact", "creepage", "wear", "dynamics"):
+        assert track[key] == run[key], key
+    assert track["irregularities"] == []
+    sweep = load_sweep(root / "configs/sweeps/sec4_1_speeds.yaml")
+    assert [p.values["speed.constant_m_per_s"] for p in sweep.points] == [18.0, 20.0, 22.222, 25.0]

@@ -1,0 +1,61 @@
+"""Time the same 6-point sweep (Sec. 4.1 track, 0.3 m of rail, 2 passages, speeds 20-30 m/s) on a
+LocalCluster of 1 and of 2 worker processes (corrugate.engine.dask_client, one thread each).
+
+Run:  .venv/bin/python benchmarks/sweep.py
+Each cluster is started and warmed up (corrugate imported, numba caches loaded: one tiny point on
+every worker) before the clock starts, so the times are the sweep's own. The last line is
+`workers1_s=<x> workers2_s=<y> speedup=<x/y>` (at most 2 on 2 cores; less when the machine is shared).
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+
+from corrugate.engine import dask_client
+from corrugate.sweep import load_sweep, run_point, run_sweep
+
+SWEEP = """\
+base:
+  passages: 2
+  rail: {analysed_length_m: 0.3, run_in_length_m: 0.5, ends_seen_by_dynamics: held}
+  wear: {scale: 100}
+  dynamics: {parameter_set: jin2005_fig5}
+  irregularities: [{kind: periodic, wavelength_m: 0.08192}]
+vary:
+  speed.constant_m_per_s: {start: 20.0, stop: 30.0, num: 6}
+"""
+WARM_UP = {"passages": 1, "rail": {"analysed_length_m": 0.03, "run_in_length_m": 0.05},
+           "dynamics": {"overrides": {"rail_mode_count": 30}}}
+
+
+def timed_sweep(workers: int, folder: Path) -> float:
+    sweep_file = folder / "sweep.yaml"
+    sweep_file.write_text(SWEEP)
+    out = folder / f"workers{workers}"
+    out.mkdir()
+    with dask_client(workers=workers) as client:
+        client.wait_for_workers(workers)
+        warm = [client.submit(run_point, WARM_UP, str(folder), str(folder / f"warm{workers}_{i}.h5"), False,
+                              workers=[address], pure=False)
+                for i, address in enumerate(client.scheduler_info()["workers"])]
+        client.gather(warm)
+        sweep = load_sweep(sweep_file)
+        start = time.perf_counter()
+        run_sweep(sweep, out, client)
+        elapsed = time.perf_counter() - start
+    assert all(p.status == "done" for p in sweep.points), [p.error for p in sweep.points]
+    return elapsed
+
+
+def main() -> None:
+    with tempfile.TemporaryDirectory() as folder:
+        one = timed_sweep(1, Path(folder))
+        two = timed_sweep(2, Path(folder))
+    print("points=6 passages_per_point=2 rail_m=0.3")
+    print(f"workers1_s={one:.2f} workers2_s={two:.2f} speedup={one / two:.2f}")
+
+
+if __name__ == "__main__":
+    main()
