@@ -1,7 +1,7 @@
 """The figure of a growth file (`corrugate plot GROWTH.h5 growth`, written by `corrugate growth -o`).
 
 Top: the relative growth per passage against wavelength, one line per speed (below zero: the
-corrugation levels out). With three speeds or more, below it: the speed x wavelength map of the rate
+corrugation levels out). With three speeds or more (and two wavelengths or more), below it: the speed x wavelength map of the rate
 with its zero contour and the lines lambda = v / f of the model's two track frequencies (the linear
 analysis of the scenario's parameters, `corrugate.dynamics.natural_frequencies_Hz`, stored in the
 file), along which a wavelength is passed at that frequency.
@@ -65,7 +65,7 @@ def save_growth_figure(paths, output_path, dpi=90) -> Path:
     if len(paths) != 1:
         raise InputError("--with", "growth draws one file")
     ds = open_growth(paths[0])
-    with_map = ds.sizes["speed"] >= MAP_MIN_SPEEDS
+    with_map = ds.sizes["speed"] >= MAP_MIN_SPEEDS and ds.sizes["wavelength"] >= 2
     fig, axes = plt.subplots(2 if with_map else 1, 1, figsize=(8, 8 if with_map else 4), constrained_layout=True,
                              squeeze=False)
     plot_growth_lines(axes[0, 0], ds)

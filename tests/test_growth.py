@@ -83,12 +83,12 @@ def test_growth_cli_json_and_file(tmp_path, client):
     scenario.write_text("passages: 1\nrail: {analysed_length_m: 0.1, run_in_length_m: 0.1}\n"
                         "dynamics: {overrides: {rail_mode_count: 30}}\n")
     out = tmp_path / "growth.h5"
-    result = runner.invoke(app, ["growth", str(scenario), "--wavelengths", "0.05", "--speeds", "20:25:3",
+    result = runner.invoke(app, ["growth", str(scenario), "--wavelengths", "0.03,0.05", "--speeds", "20:25:3",
                                  "--scheduler", scheduler_address(client), "--json", "-o", str(out), "--no-progress"])
     assert result.exit_code == 0, result.stderr
     data = json.loads(result.stdout)
-    assert data["speed_m_per_s"] == [20.0, 22.5, 25.0] and data["wavelength_m"] == [0.05]
-    assert np.shape(data["relative_growth_per_passage"]) == (3, 1) == np.shape(data["drift_m_per_passage"])
+    assert data["speed_m_per_s"] == [20.0, 22.5, 25.0] and data["wavelength_m"] == [0.03, 0.05]
+    assert np.shape(data["relative_growth_per_passage"]) == (3, 2) == np.shape(data["drift_m_per_passage"])
     assert "linearity: halving the probe changes H by at most" in result.stderr
     ds = open_growth(out)
     assert ds["relative_growth_per_passage"].dims == ("speed", "wavelength")
