@@ -110,9 +110,9 @@ check-wear-scale: $(CHECKS)/roughness_wear_scale_200.h5 $(CHECKS)/roughness_wear
 	@echo "wrote $(CHECKS)/wear_scale.json"
 
 # the figures REPRODUCTION.md embeds (runs/ is not in git)
-docs-figures: paper
+docs-figures: paper growth
 	mkdir -p docs/figures
-	cp $(SEC33) $(SEC34) $(SEC41) $(SEC42) $(SEC43) docs/figures/
+	cp $(SEC33) $(SEC34) $(SEC41) $(SEC42) $(SEC43) $(GROWTH)/growth_map.png docs/figures/
 
 $(PAPER)/numbers.json: paper-data
 	$(BIN)/python -m corrugate.reproduction $(PAPER) -o $@

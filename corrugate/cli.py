@@ -177,8 +177,8 @@ def sweep(
 
     points = load_sweep(sweep_file)
     directory = output if output is not None else Path("runs") / sweep_file.stem
-    if output is None:
-        directory.mkdir(parents=True, exist_ok=True)
+    if output is None or (directory.parent.is_dir() and not directory.exists()):
+        directory.mkdir(parents=True, exist_ok=True)  # the folder, not its parents, for -o
     plan(points, directory, resume)
     with dask_client(workers, scheduler) as client, points_progress(enabled=not no_progress) as progress:
         run_sweep(points, directory, client, resume=resume, progress=progress)
