@@ -120,6 +120,8 @@ def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
         if not 2 * dx <= wavelength <= interior_m:
             raise InputError("--wavelengths", f"{wavelength:g} m is outside two elements ({2 * dx:g} m) to the "
                              f"interior of the analysed rail ({interior_m:g} m)")
+    if not scenario.dynamics.solve_contact:
+        raise InputError("dynamics.solve_contact", "is false: the scenario wears nothing, so it has no growth rate")
     if not probe_amplitude_m > 0:
         raise InputError("--probe-amplitude", f"must be positive (got {probe_amplitude_m:g} m)")
     base = scenario.canonical()
