@@ -110,7 +110,7 @@ def test_growth_cli_json_and_file(tmp_path, client):
     (["--wavelengths", "a:b"], "--wavelengths"),
     (["--speeds", "-3"], "--speeds"),
     (["--wavelengths", "0.5"], "--wavelengths"),
-    (["--probe-amplitude", "0"], "--probe-amplitude"),
+    (["--wavelengths", "0.03", "--probe-amplitude", "0"], "--probe-amplitude"),
 ])
 def test_growth_bad_options_exit_2_with_one_line(tmp_path, args, field):
     scenario = tmp_path / "track.yaml"
