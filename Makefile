@@ -187,7 +187,7 @@ $(GROWTH)/sec4_1_wavelengths.h5: configs/growth/sec4_1_track.yaml | $(BIN)/corru
 $(GROWTH)/sec4_1_map.h5: configs/growth/sec4_1_track.yaml | $(BIN)/corrugate $(GROWTH)
 	$(GROWTH_RUN) --speeds 16.6667:27.7778:9 --wavelengths 0.03:0.3:28 -o $@
 $(GROWTH)/validation.json: $(GROWTH)/sec4_1_wavelengths.h5 $(foreach w,$(P41),$(PAPER)/sec4_1_periodic_$(w).h5)
-	$(BIN)/python -m corrugate.growth_check $^ -o $@
+	$(BIN)/python -m corrugate.growth_check $^ --worn-rail-after 50 -o $@
 $(GROWTH)/growth_map.png: $(GROWTH)/sec4_1_map.h5
 	$(PLOT) $< growth -o $@
 growth: $(GROWTH)/validation.json $(GROWTH)/growth_map.png

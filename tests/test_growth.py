@@ -137,3 +137,29 @@ def test_shipped_growth_scenario_and_sweep_validate():
     assert track["irregularities"] == []
     sweep = load_sweep(root / "configs/sweeps/sec4_1_speeds.yaml")
     assert [p.values["speed.constant_m_per_s"] for p in sweep.points] == [18.0, 20.0, 22.222, 25.0]
+
+
+def test_component_rates_of_a_run_recover_a_steady_growth_and_drift():
+    """growth_check's rates over passage windows, on surfaces that change by exactly (1 + g) and shift
+    by d per passage (a stand-in results object with the arrays the function reads): g and d back to
+    1e-9 relative, in every window (first passage, first three, a later window)."""
+    from types import SimpleNamespace
+
+    from corrugate.growth_check import component_rates
+
+    g, d, wavelength = -8e-4, 3e-6, 0.08
+    x = (np.arange(400) + 0.5) * 0.8e-3
+    y_rows = np.ones((21, 1))
+
+    def surface(k):
+        return y_rows * (1 + g) ** k * 1e-6 * np.cos(2 * math.pi * (x - k * d) / wavelength) + 1e-7 * k
+
+    class Run(SimpleNamespace):
+        def __getitem__(self, name):
+            return {"surface_depth_m": self.surfaces}[name]
+
+    run = Run(attrs={"elements_x": 21}, x_m=x, initial_surface_depth_m=surface(0),
+              surfaces=np.array([surface(k) for k in range(1, 7)]), complete_passages=6)
+    for first, last in ((1, 1), (1, 3), (4, 6)):
+        rate, drift = component_rates(run, wavelength, first, last)
+        assert rate == pytest.approx(g, rel=1e-9) and drift == pytest.approx(d, rel=1e-9), (first, last)
