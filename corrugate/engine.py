@@ -8,6 +8,7 @@ cluster, whose workers must have corrugate installed and see the output folder.
 
 from __future__ import annotations
 
+import logging
 import os
 from contextlib import contextmanager
 from typing import Callable, Iterator, Optional
@@ -42,7 +43,8 @@ def dask_client(workers: Optional[int] = None, scheduler: Optional[str] = None) 
     n = default_workers() if workers is None else workers
     if n < 1:
         raise InputError("--workers", f"must be at least 1 (got {n})")
-    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster, \
+    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
+                      silence_logs=logging.ERROR) as cluster, \
             Client(cluster) as client:
         yield client
 

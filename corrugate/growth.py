@@ -6,7 +6,8 @@ For a speed v and a wavelength lambda the scenario's rail gets a probe of Eq. (2
 of the scenario's first periodic irregularity, else the paper's 28 mm; amplitude b0) and runs one
 passage of the scenario (its wear scale applies) at v; the same passage without the probe is run once
 per speed (the reference). On the centre line over the interior (`corrugate.analysis`) the probe
-z(x) and the wear it causes, w(x) = wear with probe - wear without, are fitted by
+z(x) = profile with probe - profile without and the wear it causes, w(x) = wear with probe - wear
+without, are fitted by
 Re(C e^{i k x}) + const, k = 2 pi / lambda (least squares, so the interior need not hold a whole number
 of wavelengths), giving complex amplitudes Z and W. With H = W / Z the surface after the passage holds
 (1 + H) Z at that wavelength, so
@@ -204,13 +205,15 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     wavelengths = np.asarray(wavelengths_m, dtype=float)
     ratio = np.zeros((speeds.size, wavelengths.size), dtype=complex)
     half = np.zeros_like(ratio)
-    reference = {t.speed_m_per_s: r["wear"] for t, r in zip(tasks, results) if t.wavelength_m is None}
+    reference = {t.speed_m_per_s: r for t, r in zip(tasks, results) if t.wavelength_m is None}
     for t, result in zip(tasks, results):
         if t.wavelength_m is None:
             continue
         i = speeds_m_per_s.index(t.speed_m_per_s)
         j = wavelengths_m.index(t.wavelength_m)
-        h = (result["wear"][0] - reference[t.speed_m_per_s][j]) / result["profile"][0]
+        ref = reference[t.speed_m_per_s]
+        # the probe's own part of wear and profile: the scenario's rail may have that wavelength too
+        h = (result["wear"][0] - ref["wear"][j]) / (result["profile"][0] - ref["profile"][j])
         (ratio if t.probe_amplitude_m == probe_amplitude_m else half)[i, j] = h
     return GrowthMap(speeds, wavelengths, ratio, half, probe_amplitude_m, probe_width_m(scenario))
 

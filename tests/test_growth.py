@@ -70,6 +70,12 @@ def test_growth_rate_predicts_a_shortened_sec4_1_run_and_is_linear(tmp_path, cli
     assert -g == pytest.approx(measured["relative_fall_per_passage"], rel=0.10)
     assert d == pytest.approx(1e-6 * measured["drift_per_passage_um"], rel=0.20)
     assert rates.linearity_relative_change[0, 0] < LINEARITY_TOLERANCE
+    # linearised about the corrugated rail of the run itself (the probe on top of the same 40 mm wave):
+    # a linear response has the same H, within the linearity tolerance
+    about_run = growth_map(scenario_from_dict({**TRACK, "irregularities": [
+        {"kind": "periodic", "wavelength_m": WAVELENGTH_M, "width_m": 0.028, "amplitude_m": 0.5e-6}]}),
+        [22.222], [WAVELENGTH_M], client)
+    assert abs(about_run.ratio[0, 0] - rates.ratio[0, 0]) < LINEARITY_TOLERANCE * abs(rates.ratio[0, 0])
     # the first passage of the run is the probe passage itself (same b0): its fitted component changes by
     # 1 + H (0.5 % of H: the reference passage without probe is the only difference)
     z, x = interior_line(run.initial_surface_depth_m, run.x_m, 21)
