@@ -3,17 +3,19 @@ LocalCluster of 1 and of 2 worker processes (corrugate.engine.dask_client, one t
 
 Run:  .venv/bin/python benchmarks/sweep.py
 Each cluster is started and warmed up (corrugate imported, numba caches loaded: one tiny point on
-every worker) before the clock starts, so the times are the sweep's own. The last line is
+every worker) before the clock starts, so the times are the sweep's own; 1 and 2 workers alternate,
+twice, and the fastest of each counts (the machine may be shared). The last line is
 `workers1_s=<x> workers2_s=<y> speedup=<x/y>` (at most 2 on 2 cores; less when the machine is shared).
 """
 
 from __future__ import annotations
 
+import os
 import tempfile
 import time
 from pathlib import Path
 
-from corrugate.engine import dask_client
+from corrugate.engine import dask_client, default_workers
 from corrugate.sweep import load_sweep, run_point, run_sweep
 
 SWEEP = """\
@@ -49,11 +51,17 @@ def timed_sweep(workers: int, folder: Path) -> float:
     return elapsed
 
 
-def main() -> None:
+def main(repeats: int = 2) -> None:
+    times: dict = {1: [], 2: []}
     with tempfile.TemporaryDirectory() as folder:
-        one = timed_sweep(1, Path(folder))
-        two = timed_sweep(2, Path(folder))
-    print("points=6 passages_per_point=2 rail_m=0.3")
+        for r in range(repeats):  # alternating, so that a change of the machine's load hits both
+            for workers in (1, 2):
+                run_folder = Path(folder) / f"run{r}"
+                run_folder.mkdir(exist_ok=True)
+                times[workers].append(timed_sweep(workers, run_folder))
+    one, two = min(times[1]), min(times[2])
+    print(f"points=6 passages_per_point=2 rail_m=0.3 repeats={repeats} (the fastest of each) "
+          f"load_average_1min={os.getloadavg()[0]:.1f} cores={default_workers()}")
     print(f"workers1_s={one:.2f} workers2_s={two:.2f} speedup={one / two:.2f}")
 
 
