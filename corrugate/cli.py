@@ -156,7 +156,7 @@ def _passage_list(text: Optional[str]) -> Optional[list[int]]:
 @reports_input_errors
 def plot(
     results: Path = typer.Argument(..., help="Results file written by `corrugate run`."),
-    kind: str = typer.Argument(..., help="spectrum, load, depth, pattern, evolution, speeds, flexibility or initiation."),
+    kind: str = typer.Argument(..., help="spectrum, load, depth, pattern, evolution, speeds, flexibility, initiation or growth (a growth file)."),
     output: Optional[Path] = typer.Option(None, "-o", "--output", help="Figure file: .png, .pdf or .svg "
                                           "(default FILE_KIND.png beside the results file)."),
     passages: Optional[str] = typer.Option(None, "--passages", help="Comma-separated passages, e.g. 1,10,50,100 "
@@ -175,6 +175,87 @@ def plot(
     path = save_figure([results, *with_files], kind, out, passages=_passage_list(passages),
                        max_frequency_Hz=max_frequency, surface=surface, undulation=undulation, length_m=length)
     typer.echo(f"wrote {path}", err=True)
+
+
+# --- sweeps and growth maps on Dask (issue 9) ----------------------------------------------------
+
+
+@app.command()
+@reports_input_errors
+def sweep(
+    sweep_file: Path = typer.Argument(..., help="Sweep YAML: base scenario, vary (dotted paths), mode."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", help="Output folder (default runs/SWEEP_NAME)."),
+    workers: Optional[int] = typer.Option(None, "--workers", help="Local worker processes (default: the cores)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="An existing Dask scheduler, tcp://HOST:PORT."),
+    resume: bool = typer.Option(False, "--resume", help="Skip the complete points, resume the partial ones."),
+    no_progress: bool = typer.Option(False, "--no-progress", help="No progress bar."),
+):
+    """Run every point of a parameter sweep on Dask; DIR/<point>.h5 each and the manifest DIR/sweep.csv."""
+    from .engine import dask_client
+    from .progress import points_progress
+    from .sweep import MANIFEST, load_sweep, plan, run_sweep
+
+    points = load_sweep(sweep_file)
+    directory = output if output is not None else Path("runs") / sweep_file.stem
+    if output is None or (directory.parent.is_dir() and not directory.exists()):
+        directory.mkdir(parents=True, exist_ok=True)  # the folder, not its parents, for -o
+    plan(points, directory, resume)
+    with dask_client(workers, scheduler) as client, points_progress(enabled=not no_progress) as progress:
+        run_sweep(points, directory, client, resume=resume, progress=progress)
+    failed = [p for p in points.points if p.status == "failed"]
+    for p in failed:
+        typer.echo(f"point {p.name} failed: {p.error}", err=True)
+    typer.echo(f"wrote {directory / MANIFEST} ({len(points.points) - len(failed)} of {len(points.points)} "
+               "points done)", err=True)
+    if failed:
+        raise typer.Exit(1)
+
+
+@app.command()
+@reports_input_errors
+def growth(
+    scenario: Path = typer.Argument(..., help="Scenario YAML: the track and rail the probe passages run on."),
+    wavelengths: str = typer.Option("0.04:0.2:17", "--wavelengths", help="Wavelengths [m]: a,b,c or START:STOP:NUM."),
+    speeds: Optional[str] = typer.Option(None, "--speeds", help="Speeds [m/s]: a,b,c or START:STOP:NUM "
+                                         "(default: the scenario's constant speed)."),
+    probe_amplitude: Optional[float] = typer.Option(None, "--probe-amplitude", help="Probe b0 of Eq. (20) [m] "
+                                                    "(default 0.5e-6, Sec. 4.1)."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", help="Growth file (HDF5, dims speed x wavelength)."),
+    json_output: bool = typer.Option(False, "--json", help="Print the rates as one JSON object on stdout."),
+    workers: Optional[int] = typer.Option(None, "--workers", help="Local worker processes (default: the cores)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="An existing Dask scheduler, tcp://HOST:PORT."),
+    no_progress: bool = typer.Option(False, "--no-progress", help="No progress bar."),
+):
+    """Growth rate and drift per passage for each (speed, wavelength): one probe passage of the full model each."""
+    from .config import load_scenario
+    from .engine import dask_client
+    from .errors import InputError
+    from .growth import DEFAULT_PROBE_AMPLITUDE_M, LINEARITY_TOLERANCE, growth_map, parse_values, plan_tasks, write_growth
+    from .progress import points_progress
+    from .simulation import check_output_path
+
+    if output is not None:
+        output = check_output_path(output)
+    model = load_scenario(scenario)
+    speed_list = parse_values(speeds, "--speeds")
+    if speed_list is None:
+        if model.speed.constant_m_per_s is None:
+            raise InputError("--speeds", "the scenario has a traffic mix: give the speeds")
+        speed_list = [float(model.speed.constant_m_per_s)]
+    wavelength_list = parse_values(wavelengths, "--wavelengths")
+    amplitude = DEFAULT_PROBE_AMPLITUDE_M if probe_amplitude is None else probe_amplitude
+    plan_tasks(model, speed_list, wavelength_list, amplitude)
+    with dask_client(workers, scheduler) as client, points_progress(enabled=not no_progress) as progress:
+        result = growth_map(model, speed_list, wavelength_list, client, amplitude, progress=progress)
+    worst = float(result.linearity_relative_change.max())
+    typer.echo(f"linearity: halving the probe changes H by at most {worst:.2%} (tolerance "
+               f"{LINEARITY_TOLERANCE:.0%}){'' if worst <= LINEARITY_TOLERANCE else ': NOT LINEAR'}", err=True)
+    if output is not None:
+        typer.echo(f"wrote {write_growth(output, result, model, command_line=' '.join(sys.argv))}", err=True)
+    if json_output:
+        import json
+
+        typer.echo(json.dumps(result.summary()))
 
 
 @app.command()
