@@ -3,19 +3,23 @@ track, 81.92 mm initial corrugation, 21 x 21 contact grid of 0.8 mm) with the `f
 
 Run:  .venv/bin/python benchmarks/passage.py [--roughness]
 The last line is `s_per_passage=<x> steps=<n>` (target: at most 3 s here). The lines before it split the
-time into the dynamics (measured in the same run) and the contact solves, and give their ratio.
+time into the dynamics (measured in the same run) and the contact solves, and give their ratio, and
+time the same passage with the reference path of the fast solver (factors and coefficient blocks built
+anew per contact set instead of updated, issue 10) in the same run, with its results.
 With --roughness the rail carries the Sec. 4.2 roughness instead (Eq. 21, R0 = 1, 0.005 mm, the
 jin2005_fig5 track): the contact set then changes at almost every step, the normal solver's worst case.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 import time
 
 import numpy as np
 
 from corrugate.config import scenario_from_dict
+from corrugate.contact.solver import FastContactSolver
 from corrugate.passage import passage_loads, run_passage
 from corrugate.simulation import prepare
 
@@ -41,6 +45,16 @@ def main(roughness: bool) -> None:
     result = run_passage(setup, surface, speed)
     t_passage = time.perf_counter() - t0
     steps = result.load_N.size
+    solver = setup.solver
+    reference = dataclasses.replace(setup, solver=FastContactSolver(solver.grid, solver.material, solver.friction,
+                                                                     update=False))
+    run_passage(reference, surface[:, :40], speed)
+    t0 = time.perf_counter()
+    reference_result = run_passage(reference, surface, speed)
+    t_reference = time.perf_counter() - t0
+    print(f"reference_path_s={t_reference:.3f} speed_up={t_reference / t_passage:.2f} "
+          f"wear_difference={np.abs(result.wear_m - reference_result.wear_m).max() / result.wear_m.max():.1e} "
+          f"(of the largest wear)")
     print(f"dynamics_s={t_dynamics:.3f} contact_and_wear_s={t_passage - t_dynamics:.3f} "
           f"contact_ms_per_step={1e3 * (t_passage - t_dynamics) / steps:.3f} "
           f"passage_over_dynamics={t_passage / t_dynamics:.1f}")

@@ -87,10 +87,12 @@ class FastContactSolver(ContactSolver):
     backend = "fast"
     steady_tolerance = 1e-7
 
-    def __init__(self, grid: ContactGrid, material: Material, friction: float):
+    def __init__(self, grid: ContactGrid, material: Material, friction: float, update: bool = True):
+        """update=False: factors and coefficient blocks built anew per contact set (the reference path
+        that benchmarks and tests compare with) instead of updated as elements join and leave."""
         super().__init__(grid, material, friction)
-        self._normal = ActiveSetNormalSolver(grid, self.kernels.normal_matrix)
-        self._tangential = GaussSeidelTangentialSolver(self.kernels, friction)
+        self._normal = ActiveSetNormalSolver(grid, self.kernels.normal_matrix, update_factor=update)
+        self._tangential = GaussSeidelTangentialSolver(self.kernels, friction, update_blocks=update)
 
     def steady(self, pressure, rigid_slip):
         """Fixed point of transient steps, each solved ten times tighter than the fixed point asks."""

@@ -27,6 +27,7 @@ from numba import njit
 
 from .cache import ContactSetCache
 from .influence import InfluenceKernels
+from .slot_blocks import SlotBlocks, leading_edge_first
 from .solution import TangentialSolution
 
 
@@ -94,7 +95,7 @@ def _displacement_at(ktxx, ktyy, ktxy, ny, nx, fy, fx, shift_x, sy, sx, qx, qy):
 @njit(cache=True, fastmath=True)
 def _apply(B, qx, qy):
     """(u_x, u_y) = A q with the blocks of gather_blocks."""
-    n = B.shape[2]
+    n = qx.size
     ux = np.zeros(n)
     uy = np.zeros(n)
     for c in range(qx.size):
@@ -109,14 +110,13 @@ def _apply(B, qx, qy):
 
 
 @njit(cache=True, fastmath=True)
-def _sweep(B, bound, sx, sy, px, py, stick, skip):
-    """One Gauss-Seidel sweep in list order, (px, py) and the slip (sx, sy) updated in place.
-
-    Returns (largest change, largest traction)."""
+def _sweep(B, order, bound, sx, sy, px, py, stick, skip):
+    """One Gauss-Seidel sweep over the elements in `order`, (px, py) and the slip (sx, sy) updated in
+    place. Returns (largest change, largest traction)."""
     n = bound.size
     largest = 0.0
     scale = 0.0
-    for j in range(n):
+    for j in order:
         dxx = B[j, 0, j]
         dyy = B[j, 2, j]
         rx = sx[j] - dxx * px[j]
@@ -176,7 +176,7 @@ def _anderson_mix(G, S, F, count, px, py, sx, sy):
 
 
 @njit(cache=True)
-def _gauss_seidel(B, bound, bx, by, px, py, relative_tolerance, max_sweeps, memory):
+def _gauss_seidel(B, order, bound, bx, by, px, py, relative_tolerance, max_sweeps, memory):
     """Block Gauss-Seidel over the contact elements, accelerated by Anderson mixing of the last
     `memory` sweeps (40% fewer sweeps on the paper's case, measured); (px, py) updated in place.
 
@@ -205,7 +205,7 @@ def _gauss_seidel(B, bound, bx, by, px, py, relative_tolerance, max_sweeps, memo
         sweeps = sweep + 1
         old_x[:] = px
         old_y[:] = py
-        largest, scale = _sweep(B, bound, sx, sy, px, py, stick, 0.1 * relative_tolerance * scale)
+        largest, scale = _sweep(B, order, bound, sx, sy, px, py, stick, 0.1 * relative_tolerance * scale)
         if largest <= relative_tolerance * scale:
             converged = True
             break
@@ -238,13 +238,32 @@ class ContactElements:
 
     def __init__(self, mask: np.ndarray):
         iy, ix = np.nonzero(mask)
-        order = np.lexsort((iy, -ix))
+        order = leading_edge_first(iy, ix)
         self.iy = iy[order].astype(np.int64)
         self.ix = ix[order].astype(np.int64)
 
     @property
     def size(self) -> int:
         return self.iy.size
+
+
+class GatheredBlocks:
+    """The coefficient blocks gathered anew per contact set, the last ones kept (the reference path;
+    slot_blocks.SlotBlocks updates them instead)."""
+
+    def __init__(self, kt: tuple[np.ndarray, np.ndarray, np.ndarray], shape: tuple[int, int]):
+        self._kt = kt
+        self._ny, self._nx = shape
+        self._gathered = ContactSetCache(self._gather)
+
+    def _gather(self, contact: np.ndarray) -> tuple[ContactElements, np.ndarray, np.ndarray]:
+        el = ContactElements(contact)
+        return el, gather_blocks(*self._kt, self._ny, self._nx, el.iy, el.ix), np.arange(el.size)
+
+    def for_contact(self, contact: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(iy, ix) of the contact elements, their coefficient blocks and the sweep order."""
+        el, B, order = self._gathered(contact)
+        return el.iy, el.ix, B, order
 
 
 class _LastStep:
@@ -264,7 +283,8 @@ class GaussSeidelTangentialSolver:
     ahead of J; only elements whose neighbour ahead was out of contact are summed from the kernels."""
 
     def __init__(self, kernels: InfluenceKernels, friction: float,
-                 relative_tolerance: float = 1e-6, max_sweeps: int = 10000, anderson_memory: int = 4):
+                 relative_tolerance: float = 1e-6, max_sweeps: int = 10000, anderson_memory: int = 4,
+                 update_blocks: bool = True):
         self.kernels = kernels
         self.grid = kernels.grid
         self.friction = friction
@@ -273,13 +293,8 @@ class GaussSeidelTangentialSolver:
         self.anderson_memory = anderson_memory
         self.last_sweeps = 0
         self._kt = tuple(np.ascontiguousarray(k.T) for k in (kernels.xx, kernels.yy, kernels.xy))
-        self._contact_blocks = ContactSetCache(self._gather)
+        self._blocks = SlotBlocks(self._kt, self.grid.shape) if update_blocks else GatheredBlocks(self._kt, self.grid.shape)
         self._last: _LastStep | None = None
-
-    def _gather(self, contact: np.ndarray) -> tuple[ContactElements, np.ndarray]:
-        """The ordered contact elements and their coefficient blocks."""
-        el = ContactElements(contact)
-        return el, gather_blocks(*self._kt, self.grid.ny, self.grid.nx, el.iy, el.ix)
 
     def previous_displacement(self, traction: np.ndarray, at: np.ndarray) -> np.ndarray:
         """u' (2, ny, nx) on the elements in `at`: the displacement that the previous step's traction
@@ -318,8 +333,7 @@ class GaussSeidelTangentialSolver:
         if not contact.any():
             self._last = None
             return TangentialSolution(traction, slip, stick_grid)
-        el, B = self._contact_blocks(contact)
-        iy, ix = el.iy, el.ix
+        iy, ix, B, order = self._blocks.for_contact(contact)
         bound = bound_grid[iy, ix]
         bx = rigid_slip[0, iy, ix] - previous_displacement[0, iy, ix]
         by = rigid_slip[1, iy, ix] - previous_displacement[1, iy, ix]
@@ -327,7 +341,7 @@ class GaussSeidelTangentialSolver:
             px, py = np.zeros(iy.size), np.zeros(iy.size)
         else:
             px, py = initial_traction[0, iy, ix].copy(), initial_traction[1, iy, ix].copy()
-        sx, sy, stick, sweeps, converged = _gauss_seidel(B, bound, bx, by, px, py, self.relative_tolerance,
+        sx, sy, stick, sweeps, converged = _gauss_seidel(B, order, bound, bx, by, px, py, self.relative_tolerance,
                                                          self.max_sweeps, self.anderson_memory)
         if not converged:
             raise RuntimeError(f"tangential Gauss-Seidel did not converge in {sweeps} sweeps")
