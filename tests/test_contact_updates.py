@@ -10,7 +10,7 @@ import pytest
 
 from contact_cases import PAPER_CREEPAGE, PAPER_MATERIAL, PAPER_NORMAL_FORCE, FRICTION, SPEED, paper_gap, paper_grid
 from corrugate.contact import TransientRolling, make_solver
-from corrugate.contact.factor_update import UpdatedCholesky
+from corrugate.contact.normal_update import UpdatedCholesky
 from corrugate.contact.influence import InfluenceKernels
 from corrugate.contact.slot_blocks import SlotBlocks
 from corrugate.contact.solver import FastContactSolver
@@ -48,9 +48,7 @@ def test_updated_factor_reproduces_the_contact_set_matrix():
         R = factor.R[:factor.size, :factor.size]
         assert np.abs(R.T @ R - M).max() <= 1e-13 * np.abs(M).max()
         b = rng.random(factor.size)
-        ones, solution = factor.solve_ones_and(b)
-        np.testing.assert_allclose(solution, np.linalg.solve(M, b), rtol=1e-10)
-        np.testing.assert_allclose(ones, np.linalg.solve(M, np.ones(factor.size)), rtol=1e-10)
+        np.testing.assert_allclose(factor.solve(b[None, :])[0], np.linalg.solve(M, b), rtol=1e-10)
 
 
 def test_slot_blocks_hold_the_dense_tangential_coefficients():

@@ -4,10 +4,9 @@ Minimise 1/2 p A p + (h - q) p A0 subject to p >= 0 and A0 sum(p) = P. Its KKT c
 e = h + A p - q >= 0, p >= 0, e p = 0: the deformed gap e vanishes where the pressure is positive.
 For a trial contact set C the equalities A_CC p_C - q = -h_C, A0 sum(p_C) = P are linear; elements
 with negative pressure leave C and elements with negative gap join it, until both conditions hold
-(Kalker's NORM, Kalker 1990 Sec. 5.2). The Cholesky factor of A_CC is either updated as elements join
-and leave C (factor_update.py, the default: a rough rail changes C at almost every step) or, the plain
-form kept as the reference path, factored anew per contact set with the factors of the last contact
-sets kept for reuse (a smooth rail meets the same few sets again and again). If the active set cycles, the solver falls back to Polonsky and Keer's bound-constrained conjugate gradients
+(Kalker's NORM, Kalker 1990 Sec. 5.2). A rolling contact changes its contact set rarely from one step
+to the next, so the Cholesky factors of the last contact sets are kept and reused. If the
+active set cycles, the solver falls back to Polonsky and Keer's bound-constrained conjugate gradients
 (Wear 231 (1999) 206), which always converges.
 """
 
@@ -17,7 +16,6 @@ import numpy as np
 from scipy.linalg.lapack import dpotrf, dpotrs
 
 from .cache import ContactSetCache
-from .factor_update import UpdatedCholesky
 from .grid import ContactGrid
 from .solution import NormalSolution
 
@@ -35,6 +33,7 @@ class _ContactSetFactor:
             raise np.linalg.LinAlgError(f"influence matrix of the contact set not positive definite (dpotrf {info})")
         self.factor = factor
         self.ones_solution = dpotrs(factor, np.ones(self.inside.size), lower=1)[0]
+        self.ones_sum = float(self.ones_solution.sum())
         self._uses = 0
         self._outside_from_inside: np.ndarray | None = None
 
@@ -53,83 +52,42 @@ class _ContactSetFactor:
         return (A @ p)[self.outside]
 
 
-class _CachedFactors:
-    """One factor per contact set, the last ones kept: the interface of UpdatedCholesky."""
-
-    displacement = None  # the gap check needs A p outside the set only, not on the whole grid
-
-    def __init__(self, A: np.ndarray):
-        self.A = A
-        self._factor_for = ContactSetCache(lambda active: _ContactSetFactor(A, active))
-        self._current: _ContactSetFactor | None = None
-
-    def set_to(self, active: np.ndarray) -> None:
-        self._current = self._factor_for(active)
-
-    @property
-    def inside(self) -> np.ndarray:
-        return self._current.inside
-
-    def solve_ones_and(self, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        f = self._current
-        return f.ones_solution, dpotrs(f.factor, b, lower=1)[0]  # LAPACK directly: scipy's wrappers cost more
-
-    def outside_displacement(self, p_inside: np.ndarray, outside: np.ndarray) -> np.ndarray:
-        return self._current.outside_displacement(self.A, p_inside)
-
-
 class ActiveSetNormalSolver:
-    """Solves the normal problem on a fixed grid; the factor of A_CC updated (update_factor=True) or
-    factored per contact set with the last ones cached (the reference path)."""
+    """Solves the normal problem on a fixed grid; keeps the factors of the last contact sets."""
 
-    def __init__(self, grid: ContactGrid, normal_matrix: np.ndarray, gap_tolerance: float = 1e-12,
-                 update_factor: bool = True):
+    def __init__(self, grid: ContactGrid, normal_matrix: np.ndarray, gap_tolerance: float = 1e-12):
         self.grid = grid
         self.A = normal_matrix
         self.area = grid.element_area
         self.gap_tolerance = gap_tolerance  # [m], far below the displacements of interest (1e-6 m)
         self._active: np.ndarray | None = None
-        self._approach = 0.0
-        self._factors = UpdatedCholesky(self.A) if update_factor else _CachedFactors(self.A)
-
-    def _first_trial_set(self, h: np.ndarray) -> np.ndarray:
-        """The last contact set; with an updated factor, joined by the elements that the last pressure
-        would leave penetrating the new gap (over a rough rail a quarter fewer trial sets, measured)."""
-        if self._active is None:
-            return h <= np.quantile(h, 0.5)
-        u = self._factors.displacement
-        if u is None:
-            return self._active.copy()
-        return self._active | (h + u - self._approach < -self.gap_tolerance)
+        self._factor_for = ContactSetCache(lambda active: _ContactSetFactor(self.A, active))
 
     def solve(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
         h = np.asarray(gap, dtype=float).reshape(-1)
         if normal_force <= 0.0:
             self._active = None
             return NormalSolution(np.zeros(self.grid.shape), float(-h.min()))
-        active = self._first_trial_set(h)
+        active = self._active if self._active is not None else h <= np.quantile(h, 0.5)
+        active = active.copy()
         for _ in range(MAX_ACTIVE_SET_ITERATIONS):
             if not active.any():
                 active[np.argmin(h)] = True
-            f = self._factors
-            f.set_to(active)
-            inside = f.inside
-            ones_solution, y_h = f.solve_ones_and(h[inside])
-            approach = (normal_force / self.area + y_h.sum()) / ones_solution.sum()
-            p_inside = approach * ones_solution - y_h
+            f = self._factor_for(active)
+            y_h = dpotrs(f.factor, h[f.inside], lower=1)[0]  # LAPACK directly: scipy's wrappers cost more here
+            approach = (normal_force / self.area + y_h.sum()) / f.ones_sum
+            p_inside = approach * f.ones_solution - y_h
             if (p_inside < 0.0).any():
-                active[inside[p_inside < 0.0]] = False
+                active[f.inside[p_inside < 0.0]] = False
                 continue
-            outside = np.flatnonzero(~active)
-            deformed_gap = h[outside] + f.outside_displacement(p_inside, outside) - approach
+            deformed_gap = h[f.outside] + f.outside_displacement(self.A, p_inside) - approach
             penetrating = deformed_gap < -self.gap_tolerance
             if penetrating.any():
-                active[outside[penetrating]] = True
+                active[f.outside[penetrating]] = True
                 continue
             self._active = active
-            self._approach = approach
             p = np.zeros_like(h)
-            p[inside] = p_inside
+            p[f.inside] = p_inside
             return NormalSolution(p.reshape(self.grid.shape), float(approach))
         self._active = None
         return polonsky_keer(self.A, h, normal_force, self.area, self.grid)

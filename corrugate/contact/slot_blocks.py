@@ -45,6 +45,31 @@ def _fill_slot(B, n, slot, ktxx, ktyy, ktxy, ny, nx, iy, ix):
         B[a, 2, slot] = yy
 
 
+@njit(cache=True)
+def _move_to(B, n, slot_of, iy, ix, contact, ktxx, ktyy, ktxy, ny, nx):
+    """Free the slots of the n used ones whose elements are not in `contact` (flat mask), the last
+    slot moving into each, highest first, so that the last slot never is one about to be freed; then
+    give the joining elements the next slots. Returns the number of slots used."""
+    for slot in range(n - 1, -1, -1):
+        element = iy[slot] * nx + ix[slot]
+        if contact[element]:
+            continue
+        slot_of[element] = -1
+        last = n - 1
+        if slot != last:
+            _move_slot(B, n, last, slot)
+            iy[slot], ix[slot] = iy[last], ix[last]
+            slot_of[iy[slot] * nx + ix[slot]] = slot
+        n -= 1
+    for element in range(contact.size):
+        if contact[element] and slot_of[element] < 0:
+            iy[n], ix[n] = element // nx, element % nx
+            slot_of[element] = n
+            n += 1
+            _fill_slot(B, n, n - 1, ktxx, ktyy, ktxy, ny, nx, iy, ix)
+    return n
+
+
 class SlotBlocks:
     """The coefficient array of the current contact set, kept in slots; the interface of GatheredBlocks."""
 
@@ -72,25 +97,7 @@ class SlotBlocks:
         """(iy, ix) of the slots, the coefficient array over them and the sweep order (leading edge
         first) for the contact mask."""
         flat = contact.reshape(-1)
-        n = self.size
-        iy, ix = self._iy, self._ix
-        used = np.flatnonzero(~flat[iy[:n] * self._nx + ix[:n]])
-        for slot in used[::-1]:  # highest first: the last slot never is one about to be freed
-            last = n - 1
-            self._slot_of[iy[slot] * self._nx + ix[slot]] = -1
-            if slot != last:
-                _move_slot(self._B, n, last, slot)
-                iy[slot], ix[slot] = iy[last], ix[last]
-                self._slot_of[iy[slot] * self._nx + ix[slot]] = slot
-            n -= 1
-        joining = np.flatnonzero(flat & (self._slot_of < 0))
-        self._reserve(n + joining.size)
-        iy, ix = self._iy, self._ix
-        for element in joining:
-            iy[n], ix[n] = divmod(int(element), self._nx)
-            self._slot_of[element] = n
-            n += 1
-            _fill_slot(self._B, n, n - 1, *self._kt, self._ny, self._nx, iy, ix)
-        self.size = n
-        order = leading_edge_first(iy[:n], ix[:n])
-        return iy[:n], ix[:n], self._B, order
+        self._reserve(self.size + int(np.count_nonzero(flat & (self._slot_of < 0))))
+        self.size = _move_to(self._B, self.size, self._slot_of, self._iy, self._ix, flat, *self._kt, self._ny, self._nx)
+        iy, ix = self._iy[:self.size], self._ix[:self.size]
+        return iy, ix, self._B, leading_edge_first(iy, ix)

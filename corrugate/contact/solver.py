@@ -17,6 +17,7 @@ from ..errors import InputError
 from .grid import ContactGrid, Material
 from .influence import InfluenceKernels
 from .normal import ActiveSetNormalSolver
+from .normal_update import UpdatedActiveSetNormalSolver
 from .solution import ContactAreaAtGridEdge, NormalSolution, TangentialSolution
 from .tangential import GaussSeidelTangentialSolver
 
@@ -91,7 +92,7 @@ class FastContactSolver(ContactSolver):
         """update=False: factors and coefficient blocks built anew per contact set (the reference path
         that benchmarks and tests compare with) instead of updated as elements join and leave."""
         super().__init__(grid, material, friction)
-        self._normal = ActiveSetNormalSolver(grid, self.kernels.normal_matrix, update_factor=update)
+        self._normal = (UpdatedActiveSetNormalSolver if update else ActiveSetNormalSolver)(grid, self.kernels.normal_matrix)
         self._tangential = GaussSeidelTangentialSolver(self.kernels, friction, update_blocks=update)
 
     def steady(self, pressure, rigid_slip):

@@ -78,18 +78,34 @@ def gather_blocks(ktxx, ktyy, ktxy, ny, nx, iy, ix):
 
 
 @njit(cache=True)
-def _displacement_at(ktxx, ktyy, ktxy, ny, nx, fy, fx, shift_x, sy, sx, qx, qy):
-    """Displacement difference at the field elements (fy, fx) moved shift_x elements along x, from the
-    tractions (qx, qy) on the source elements (sy, sx), straight from the Toeplitz kernels."""
-    ux = np.zeros(fy.size)
-    uy = np.zeros(fy.size)
-    for a in range(fy.size):
-        for c in range(sy.size):
-            kx = fx[a] - sx[c] + nx + shift_x
-            ky = fy[a] - sy[c] + ny - 1
-            ux[a] += ktxx[kx, ky] * qx[c] + ktxy[kx, ky] * qy[c]
-            uy[a] += ktxy[kx, ky] * qx[c] + ktyy[kx, ky] * qy[c]
-    return ux, uy
+def _previous_displacement(ktxx, ktyy, ktxy, at, sources, traction, displacement, carried):
+    """u' (2, ny, nx) on the elements in `at`: the displacement difference that the traction on the
+    elements in `sources` produces one element ahead. With `carried`, `displacement` holds it on the
+    sources themselves (the last step's A p), so an element whose neighbour ahead is a source copies
+    it; the others are summed straight from the Toeplitz kernels."""
+    ny, nx = at.shape
+    u = np.zeros((2, ny, nx))
+    for y in range(ny):
+        for x in range(nx):
+            if not at[y, x]:
+                continue
+            if carried and x + 1 < nx and sources[y, x + 1]:
+                u[0, y, x] = displacement[0, y, x + 1]
+                u[1, y, x] = displacement[1, y, x + 1]
+                continue
+            ux = 0.0
+            uy = 0.0
+            for sy in range(ny):
+                for sx in range(nx):
+                    if sources[sy, sx]:
+                        kx = x - sx + nx + 1
+                        ky = y - sy + ny - 1
+                        qx, qy = traction[0, sy, sx], traction[1, sy, sx]
+                        ux += ktxx[kx, ky] * qx + ktxy[kx, ky] * qy
+                        uy += ktxy[kx, ky] * qx + ktyy[kx, ky] * qy
+            u[0, y, x] = ux
+            u[1, y, x] = uy
+    return u
 
 
 @njit(cache=True, fastmath=True)
@@ -299,27 +315,11 @@ class GaussSeidelTangentialSolver:
     def previous_displacement(self, traction: np.ndarray, at: np.ndarray) -> np.ndarray:
         """u' (2, ny, nx) on the elements in `at`: the displacement that the previous step's traction
         produces one element ahead (Eq. 3), zero elsewhere."""
-        g = self.grid
-        u = np.zeros((2,) + g.shape)
         last = self._last
         carried = last is not None and last.traction is traction
-        fy, fx = np.nonzero(at)
-        jy, jx = np.nonzero(last.contact if carried else np.any(traction != 0.0, axis=0))
-        if fy.size == 0 or jy.size == 0:
-            return u
-        missing = np.ones(fy.size, dtype=bool)
         if carried:
-            ahead = fx + 1
-            known = ahead < g.nx
-            known[known] = last.contact[fy[known], ahead[known]]
-            u[:, fy[known], fx[known]] = last.displacement[:, fy[known], ahead[known]]
-            missing = ~known
-        if missing.any():
-            my, mx = fy[missing].astype(np.int64), fx[missing].astype(np.int64)
-            ux, uy = _displacement_at(*self._kt, g.ny, g.nx, my, mx, 1, jy.astype(np.int64), jx.astype(np.int64),
-                                      traction[0, jy, jx], traction[1, jy, jx])
-            u[0, my, mx], u[1, my, mx] = ux, uy
-        return u
+            return _previous_displacement(*self._kt, at, last.contact, traction, last.displacement, True)
+        return _previous_displacement(*self._kt, at, np.any(traction != 0.0, axis=0), traction, traction, False)
 
     def step(self, pressure: np.ndarray, rigid_slip: np.ndarray, previous_displacement: np.ndarray,
              initial_traction: np.ndarray | None = None) -> TangentialSolution:
