@@ -5,7 +5,8 @@ Run:  .venv/bin/python benchmarks/passage.py [--roughness]
 The last line is `s_per_passage=<x> steps=<n>` (target: at most 3 s here). The lines before it split the
 time into the dynamics (measured in the same run) and the contact solves, and give their ratio, and
 time the same passage with the reference path of the fast solver (factors and coefficient blocks built
-anew per contact set instead of updated, issue 10) in the same run, with its results.
+anew per contact set instead of updated, issue 10) in the same run, with its results; each path runs
+twice, alternating, and the faster of its two runs counts.
 With --roughness the rail carries the Sec. 4.2 roughness instead (Eq. 21, R0 = 1, 0.005 mm, the
 jin2005_fig5 track): the contact set then changes at almost every step, the normal solver's worst case.
 """
@@ -36,22 +37,23 @@ def main(roughness: bool) -> None:
     })
     prepared = prepare(scenario)
     setup, surface, speed = prepared.setup, prepared.initial_surface, prepared.speeds[0]
-    # warm-up on a short piece (numba compilation, caches), not timed
-    run_passage(setup, surface[:, :40], speed)
-    t0 = time.perf_counter()
-    passage_loads(setup, surface, speed)
-    t_dynamics = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    result = run_passage(setup, surface, speed)
-    t_passage = time.perf_counter() - t0
-    steps = result.load_N.size
     solver = setup.solver
     reference = dataclasses.replace(setup, solver=FastContactSolver(solver.grid, solver.material, solver.friction,
                                                                      update=False))
-    run_passage(reference, surface[:, :40], speed)
+    for s in (setup, reference):  # warm-up on a short piece (numba compilation, caches), not timed
+        run_passage(s, surface[:, :40], speed)
     t0 = time.perf_counter()
-    reference_result = run_passage(reference, surface, speed)
-    t_reference = time.perf_counter() - t0
+    passage_loads(setup, surface, speed)
+    t_dynamics = time.perf_counter() - t0
+    times, results = {"fast": [], "reference": []}, {}
+    for _ in range(2):  # alternating, the fastest of two each: the machine is shared
+        for name, s in (("fast", setup), ("reference", reference)):
+            t0 = time.perf_counter()
+            results[name] = run_passage(s, surface, speed)
+            times[name].append(time.perf_counter() - t0)
+    result, reference_result = results["fast"], results["reference"]
+    t_passage, t_reference = min(times["fast"]), min(times["reference"])
+    steps = result.load_N.size
     print(f"reference_path_s={t_reference:.3f} speed_up={t_reference / t_passage:.2f} "
           f"wear_difference={np.abs(result.wear_m - reference_result.wear_m).max() / result.wear_m.max():.1e} "
           f"(of the largest wear)")

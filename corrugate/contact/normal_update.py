@@ -148,8 +148,8 @@ def displacement_from(A, members, n, values):
 
 @njit(cache=True)
 def set_to(A, R, members, state, in_set, active):
-    """Move the factor (R, members[:state[0]], in_set) to the set `active`; state = (size, updates).
-    False if A_CC is not positive definite."""
+    """Move the factor (R, members[:state[0]], in_set) to the set `active`; state = (size, updates,
+    whether the kept A_CC^-1 1 is still that of the set). False if A_CC is not positive definite."""
     n = state[0]
     leaving = np.zeros(n, dtype=np.bool_)
     changes = 0
@@ -162,6 +162,7 @@ def set_to(A, R, members, state, in_set, active):
     if changes == 0:
         return True
     state[1] += changes
+    state[2] = 0
     if 4 * changes > n or state[1] > REFACTOR_AFTER:
         elements = np.flatnonzero(active)
         n = elements.size
@@ -187,9 +188,9 @@ def set_to(A, R, members, state, in_set, active):
 
 
 @njit(cache=True)
-def _active_set(A, h, force_per_area, gap_tolerance, R, members, state, in_set, trial, max_iterations):
-    """Kalker's NORM from the trial set, the factor updated in place. Returns (converged, pressure on
-    the grid, approach, displacement A p on the grid)."""
+def _active_set(A, h, force_per_area, gap_tolerance, R, members, state, in_set, ones, trial, max_iterations):
+    """Kalker's NORM from the trial set, the factor and A_CC^-1 1 (`ones`) updated in place. Returns
+    (converged, pressure on the grid, approach, displacement A p on the grid)."""
     N = h.size
     for _ in range(max_iterations):
         if not trial.any():
@@ -197,13 +198,22 @@ def _active_set(A, h, force_per_area, gap_tolerance, R, members, state, in_set, 
         if not set_to(A, R, members, state, in_set, trial):
             break
         n = state[0]
-        rhs = np.empty((2, n))
-        for i in range(n):
-            rhs[0, i] = 1.0
-            rhs[1, i] = h[members[i]]
-        z = solve_factored(R, n, rhs)
-        approach = (force_per_area + z[1].sum()) / z[0].sum()
-        p = approach * z[0] - z[1]
+        if state[2]:
+            rhs = np.empty((1, n))
+            for i in range(n):
+                rhs[0, i] = h[members[i]]
+            y = solve_factored(R, n, rhs)[0]
+        else:
+            rhs = np.empty((2, n))
+            for i in range(n):
+                rhs[0, i] = 1.0
+                rhs[1, i] = h[members[i]]
+            z = solve_factored(R, n, rhs)
+            ones[:n] = z[0]
+            state[2] = 1
+            y = z[1]
+        approach = (force_per_area + y.sum()) / ones[:n].sum()
+        p = approach * ones[:n] - y
         negative = False
         for i in range(n):
             if p[i] < 0.0:
@@ -234,8 +244,9 @@ class UpdatedCholesky:
         size = A.shape[0]
         self.R = np.zeros((size, size))
         self.members = np.zeros(size, dtype=np.int64)
-        self.state = np.zeros(2, dtype=np.int64)  # (size of C, updates since the last factoring)
+        self.state = np.zeros(3, dtype=np.int64)  # size of C, updates since the last factoring, ones valid
         self.in_set = np.zeros(size, dtype=bool)
+        self.ones = np.zeros(size)  # A_CC^-1 1
 
     @property
     def size(self) -> int:
@@ -255,7 +266,7 @@ class UpdatedCholesky:
 
     def active_set(self, h, force_per_area, gap_tolerance, trial):
         return _active_set(self.A, h, force_per_area, gap_tolerance, self.R, self.members, self.state,
-                           self.in_set, trial, MAX_ACTIVE_SET_ITERATIONS)
+                           self.in_set, self.ones, trial, MAX_ACTIVE_SET_ITERATIONS)
 
 
 class UpdatedActiveSetNormalSolver:

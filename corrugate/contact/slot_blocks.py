@@ -81,6 +81,8 @@ class SlotBlocks:
         self._iy = np.zeros(0, dtype=np.int64)
         self._ix = np.zeros(0, dtype=np.int64)
         self.size = 0
+        self._contact: np.ndarray | None = None  # the mask of the last call and its sweep order
+        self._order: np.ndarray | None = None
 
     def _reserve(self, n: int) -> None:
         capacity = self._B.shape[0]
@@ -97,7 +99,11 @@ class SlotBlocks:
         """(iy, ix) of the slots, the coefficient array over them and the sweep order (leading edge
         first) for the contact mask."""
         flat = contact.reshape(-1)
+        if self._order is not None and np.array_equal(flat, self._contact):
+            return self._iy[:self.size], self._ix[:self.size], self._B, self._order
         self._reserve(self.size + int(np.count_nonzero(flat & (self._slot_of < 0))))
         self.size = _move_to(self._B, self.size, self._slot_of, self._iy, self._ix, flat, *self._kt, self._ny, self._nx)
         iy, ix = self._iy[:self.size], self._ix[:self.size]
-        return iy, ix, self._B, leading_edge_first(iy, ix)
+        self._contact = flat.copy()
+        self._order = leading_edge_first(iy, ix)
+        return iy, ix, self._B, self._order

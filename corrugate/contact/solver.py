@@ -96,13 +96,16 @@ class FastContactSolver(ContactSolver):
         self._tangential = GaussSeidelTangentialSolver(self.kernels, friction, update_blocks=update)
 
     def steady(self, pressure, rigid_slip):
-        """Fixed point of transient steps, each solved ten times tighter than the fixed point asks."""
+        """Fixed point of transient steps, each solved ten times tighter than the fixed point asks and
+        warm-started from the last step alone (extrapolated warm starts kept a strip from settling)."""
         default = self._tangential.relative_tolerance
         self._tangential.relative_tolerance = 0.1 * self.steady_tolerance
+        self._tangential.extrapolate = False
         try:
             return self.steady_fixed_point(pressure, rigid_slip)
         finally:
             self._tangential.relative_tolerance = default
+            self._tangential.extrapolate = True
 
     def _solve_normal(self, gap, normal_force):
         return self._normal.solve(gap, normal_force)
