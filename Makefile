@@ -174,3 +174,23 @@ $(FIG)/fig25_pattern_pinned_pinned.png: $(PAPER)/sec4_3_pinned_pinned.h5 | $(FIG
 	$(PLOT) $< pattern -o $@ --passages 20 --undulation
 $(FIG)/fig26_depth_pinned_pinned.png: $(PAPER)/sec4_3_pinned_pinned.h5 | $(FIG)
 	$(PLOT) $< depth -o $@ --passages 1,5,20
+
+# --- the paper at its own size (issue 10): every Sec. 4 case over the paper's analysed length (2 m) and
+# passage counts; `make -j2 paper-full`. Sec. 4.1 and the two shortened Sec. 4.2 runs are rerun at 2 m
+# into runs/paper_full; sec4_2_roughness (already 2 m) and Sec. 4.3 (2.4 m, four sleeper spans) are
+# those of `make paper`, linked. comparison.md puts the numbers next to those of `make paper`.
+FULL := runs/paper_full
+FULL_RERUN := sec4_2_roughness_jin2005 sec4_2_traffic_fig17 $(basename $(notdir $(wildcard configs/paper/sec4_1_*.yaml)))
+FULL_LINKED := sec4_2_roughness $(basename $(notdir $(wildcard configs/paper/sec4_3_*.yaml)))
+.PHONY: paper-full
+$(FULL):
+	mkdir -p $@
+$(addprefix $(FULL)/,$(addsuffix .h5,$(FULL_RERUN))): $(FULL)/%.h5: configs/paper/%.yaml | $(BIN)/corrugate $(FULL)
+	$(BIN)/corrugate run $< -o $@ --overwrite --no-progress --analysed-length-m 2.0
+$(addprefix $(FULL)/,$(addsuffix .h5,$(FULL_LINKED))): $(FULL)/%.h5: $(PAPER)/%.h5 | $(FULL)
+	ln -sf ../paper/$*.h5 $@
+$(FULL)/numbers.json: $(addprefix $(FULL)/,$(addsuffix .h5,$(FULL_RERUN) $(FULL_LINKED)))
+	$(BIN)/python -m corrugate.reproduction $(FULL) -o $@
+paper-full: $(FULL)/numbers.json $(PAPER)/numbers.json
+	$(BIN)/python -m corrugate.number_comparison $(PAPER)/numbers.json $(FULL)/numbers.json -o $(FULL)/comparison.md
+	@echo "wrote $(FULL)/comparison.md"

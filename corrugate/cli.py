@@ -70,18 +70,22 @@ def run(
     scenario: Path = typer.Argument(..., help="Scenario YAML (see configs/smoke.yaml; `corrugate schema`)."),
     output: Optional[Path] = typer.Option(None, "-o", "--output", help="Results file (default runs/NAME.h5)."),
     passages: Optional[int] = typer.Option(None, "--passages", help="Number of passages (overrides the scenario)."),
+    analysed_length_m: Optional[float] = typer.Option(None, "--analysed-length-m",
+                                                      help="Analysed rail length [m] (overrides the scenario)."),
     solver: Optional[str] = typer.Option(None, "--solver", help="Contact solver backend: fast or clarabel."),
     resume: bool = typer.Option(False, "--resume", help="Continue after the last complete passage of the file."),
     overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing results file."),
     no_progress: bool = typer.Option(False, "--no-progress", help="No progress bar."),
 ):
     """Run a corrugation scenario: K wheel passages, each written to HDF5 as it completes."""
-    from .config import load_scenario
+    from .config import load_scenario, with_analysed_length
     from .simulation import check_output_path, run as run_scenario
 
     if output is not None:
         check_output_path(output)
     model = load_scenario(scenario)
+    if analysed_length_m is not None:
+        model = with_analysed_length(model, analysed_length_m)
     from .progress import make_progress
 
     with make_progress(enabled=not no_progress) as progress:

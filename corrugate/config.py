@@ -440,6 +440,14 @@ def load_scenario(path: str | Path) -> Scenario:
     return scenario
 
 
+def with_analysed_length(scenario: Scenario, length_m: float) -> Scenario:
+    """The scenario over another analysed rail length (`corrugate run --analysed-length-m`), validated
+    as if the file had said it."""
+    data = scenario.model_dump(mode="json")
+    data["rail"]["analysed_length_m"] = length_m
+    return scenario_from_dict(data, base_dir=scenario._base_dir, file_name="--analysed-length-m")
+
+
 def json_schema() -> dict:
     """The JSON Schema of a scenario file (for editors)."""
     return Scenario.model_json_schema()
