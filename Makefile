@@ -194,3 +194,10 @@ $(FULL)/numbers.json: $(addprefix $(FULL)/,$(addsuffix .h5,$(FULL_RERUN) $(FULL_
 paper-full: $(FULL)/numbers.json $(PAPER)/numbers.json
 	$(BIN)/python -m corrugate.number_comparison $(PAPER)/numbers.json $(FULL)/numbers.json -o $(FULL)/comparison.md
 	@echo "wrote $(FULL)/comparison.md"
+
+# docs/contact.md's grid convergence (issue 10): frictional power and work on 21, 42 and 84 elements
+# over the paper's patch, with Richardson estimates (about 30 min on the loaded 2-core machine)
+.PHONY: grid-convergence
+grid-convergence: | $(BIN)/corrugate $(CHECKS)
+	$(BIN)/python -m corrugate.grid_convergence -o $(CHECKS)/grid_convergence.json
+	@echo "wrote $(CHECKS)/grid_convergence.json"
