@@ -10,9 +10,10 @@ Sec. 6.5.4), O(n^2) both. The factor is rebuilt from scratch when more than a qu
 changes at once, and after REFACTOR_AFTER updates for safety only: after 20 000 random changes of 4% of
 a 146-element set (about 5e5 updates) R^T R still equals A_CC to 3e-15 of its largest entry (measured).
 
-The active-set iterations run in one compiled loop: the same trial sets as ActiveSetNormalSolver,
-except that the first one also holds the elements that the last pressure would leave penetrating the
-new gap (a quarter fewer trial sets over a rough rail, measured).
+The active-set iterations run in one compiled loop, from the last contact set as in
+ActiveSetNormalSolver, except that an iteration that removes the elements of negative pressure also
+adds those that the remaining pressure leaves penetrating (over a rough rail the normal solve then
+takes about 0.7 of its time with the two done in turns, measured).
 """
 
 from __future__ import annotations
@@ -190,7 +191,7 @@ def set_to(A, R, members, state, in_set, active):
 @njit(cache=True)
 def _active_set(A, h, force_per_area, gap_tolerance, R, members, state, in_set, ones, trial, max_iterations):
     """Kalker's NORM from the trial set, the factor and A_CC^-1 1 (`ones`) updated in place. Returns
-    (converged, pressure on the grid, approach, displacement A p on the grid)."""
+    (converged, pressure on the grid, approach)."""
     N = h.size
     for _ in range(max_iterations):
         if not trial.any():
@@ -219,21 +220,19 @@ def _active_set(A, h, force_per_area, gap_tolerance, R, members, state, in_set, 
             if p[i] < 0.0:
                 trial[members[i]] = False
                 negative = True
-        if negative:
-            continue
-        u = displacement_from(A, members, n, p)
+        u = displacement_from(A, members, n, np.maximum(p, 0.0))
         penetrating = False
         for e in range(N):
             if not in_set[e] and h[e] + u[e] - approach < -gap_tolerance:
                 trial[e] = True
                 penetrating = True
-        if penetrating:
+        if negative or penetrating:
             continue
         pressure = np.zeros(N)
         for i in range(n):
             pressure[members[i]] = p[i]
-        return True, pressure, approach, u
-    return False, np.zeros(N), 0.0, np.zeros(N)
+        return True, pressure, approach
+    return False, np.zeros(N), 0.0
 
 
 class UpdatedCholesky:
@@ -278,24 +277,16 @@ class UpdatedActiveSetNormalSolver:
         self.area = grid.element_area
         self.gap_tolerance = gap_tolerance  # [m], as ActiveSetNormalSolver
         self._factor = UpdatedCholesky(normal_matrix)
-        self._last: tuple[np.ndarray, np.ndarray, float] | None = None  # contact, displacement, approach
-
-    def _first_trial_set(self, h: np.ndarray) -> np.ndarray:
-        """The last contact set and the elements that the last pressure would leave penetrating h."""
-        if self._last is None:
-            return h <= np.quantile(h, 0.5)
-        contact, u, approach = self._last
-        return contact | (h + u - approach < -self.gap_tolerance)
+        self._started = False  # whether the factor holds the last solve's contact set
 
     def solve(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
         h = np.asarray(gap, dtype=float).reshape(-1)
         if normal_force <= 0.0:
-            self._last = None
+            self._started = False
             return NormalSolution(np.zeros(self.grid.shape), float(-h.min()))
-        converged, p, approach, u = self._factor.active_set(h, normal_force / self.area, self.gap_tolerance,
-                                                            self._first_trial_set(h))
+        trial = self._factor.in_set.copy() if self._started else h <= np.quantile(h, 0.5)
+        converged, p, approach = self._factor.active_set(h, normal_force / self.area, self.gap_tolerance, trial)
+        self._started = converged
         if not converged:
-            self._last = None
             return polonsky_keer(self.A, h, normal_force, self.area, self.grid)
-        self._last = (self._factor.in_set.copy(), u, approach)
         return NormalSolution(p.reshape(self.grid.shape), float(approach))
