@@ -14,7 +14,9 @@ paper's Sec. 4 set-up: wheel 1, creepages of Eq. 2, the static load times cos(de
   0.4 mm, 120 of 0.2 mm): the frictional work [J];
 - rough stretch: 24 mm over the Sec. 4.2 roughness (Eq. 21, 0.005 mm, R0 = 1, defined on the paper's
   0.8 mm cells and held constant within each), from steady rolling: the frictional work [J] and the
-  work laid on each 0.8 mm rail cell of the stretch [J/m^2].
+  work laid on each 0.8 mm rail cell of the stretch [J/m^2];
+- passage: one passage of the Sec. 4.1 case (81.92 mm) over 0.3 m, the rail cells following the
+  element: the change of the peak-to-trough depth and the mean wear.
 
 Richardson: with errors e_h = C h^p, three grids of ratio 2 give the observed order
 p = log2((Q_h - Q_h/2) / (Q_h/2 - Q_h/4)) and Q = Q_h/4 + (Q_h/4 - Q_h/2) / (2^p - 1); for fields the
@@ -59,26 +61,36 @@ def restrict(field: np.ndarray, ratio: int) -> np.ndarray:
 
 
 def richardson(values: list[float]) -> dict:
-    """Observed order and extrapolated value from three values on grids refined by 2."""
-    q1, q2, q3 = values
+    """Observed order and extrapolated value from values on grids refined by 2 each: with three, the
+    observed order; with two, order 1 assumed (the rolling step of one element is a first-order
+    difference, see the Kalker table above)."""
     out = {"values": values}
-    if (q1 - q2) * (q2 - q3) > 0.0:
+    q1, q2 = values[0], values[1]
+    if len(values) == 3:
+        q3 = values[2]
+        if not (q1 - q2) * (q2 - q3) > 0.0:
+            return out
         p = float(np.log2((q1 - q2) / (q2 - q3)))
         out["order"] = p
         out["extrapolated"] = q3 + (q3 - q2) / (2.0**p - 1.0)
-        out["error_of_paper_grid"] = (q1 - out["extrapolated"]) / out["extrapolated"]
+    else:
+        out["order_assumed"] = 1.0
+        out["extrapolated"] = 2.0 * q2 - q1
+    out["error_of_paper_grid"] = (q1 - out["extrapolated"]) / out["extrapolated"]
     return out
 
 
 def field_convergence(fields: list[np.ndarray]) -> dict:
-    """Largest element-wise differences between successive grids (relative to the finest field's
-    largest value) and the order they give."""
+    """Largest element-wise differences between successive grids relative to the finest field's
+    largest value (and, with three grids, the order they give); with two, the first-order estimate
+    of the paper grid's largest element-wise error (twice the difference)."""
     scale = float(np.abs(fields[-1]).max())
-    d1 = float(np.abs(fields[0] - fields[1]).max())
-    d2 = float(np.abs(fields[1] - fields[2]).max())
-    out = {"max_difference_21_42": d1 / scale, "max_difference_42_84": d2 / scale}
-    if d2 > 0.0:
-        out["order"] = float(np.log2(d1 / d2))
+    d = [float(np.abs(a - b).max()) / scale for a, b in zip(fields[:-1], fields[1:])]
+    out = {"max_differences": d}
+    if len(d) == 2 and d[1] > 0.0:
+        out["order"] = float(np.log2(d[0] / d[1]))
+    else:
+        out["paper_grid_max_error_order_1"] = 2.0 * d[0]
     return out
 
 
@@ -122,24 +134,54 @@ class GridCase:
         return {"frictional_work_J": total, "rail_work_J_per_m2": passed}
 
 
-def run(elements=(21, 42, 84), log=print) -> dict:
+CASES = ("steady", "start_up", "rough", "passage")
+QUANTITIES = {
+    "steady": {"frictional_power_W": richardson, "work_density_J_per_m2": field_convergence},
+    "start_up": {"frictional_work_J": richardson},
+    "rough": {"frictional_work_J": richardson, "rail_work_J_per_m2": field_convergence},
+    "passage": {"depth_change_m": richardson, "mean_wear_m": richardson},
+}
+
+
+def sec4_1_passage(n: int) -> dict:
+    """One passage of the Sec. 4.1 case (81.92 mm, 0.0005 mm, jin2005_fig5, wear scale 1) over 0.3 m on
+    n x n elements over the paper's patch (the rail cells follow the element): the change of the
+    peak-to-trough depth [m] and the mean wear [m] on the centre line over the interior."""
+    from .analysis import mean_wear_m, peak_to_trough_m
+    from .config import scenario_from_dict
+    from .passage import run_passage
+    from .simulation import prepare
+
+    dx = PATCH_M / n
+    scenario = scenario_from_dict({
+        "name": f"sec4_1_{n}", "rail": {"analysed_length_m": 0.3},
+        "contact": {"elements_x": n, "elements_y": n, "element_length_m": dx, "element_width_m": dx},
+        "dynamics": {"parameter_set": "jin2005_fig5"},
+        "irregularities": [{"kind": "periodic", "wavelength_m": 0.08192, "width_m": 0.028, "amplitude_m": 0.0005e-3}],
+    })
+    prepared = prepare(scenario)
+    surface = prepared.initial_surface
+    wear = run_passage(prepared.setup, surface, prepared.speeds[0]).wear_m
+    return {"depth_change_m": peak_to_trough_m(surface + wear, n) - peak_to_trough_m(surface, n),
+            "mean_wear_m": mean_wear_m(wear, n)}
+
+
+def run(elements=(21, 42, 84), cases=CASES, log=print) -> dict:
     contact = paper_contact()
-    results = {}
+    results = {case: [] for case in cases}
+    seconds = {}
     for n in elements:
-        case = GridCase(n, contact)
-        t0 = time.perf_counter()
-        results[n] = {"steady": case.steady(), "start_up": case.start_up(), "rough": case.rough()}
-        log(f"{n} x {n}: {time.perf_counter() - t0:.0f} s")
-    fine = [results[n] for n in elements]
-    return {
-        "elements": list(elements),
-        "element_mm": [1e3 * PATCH_M / n for n in elements],
-        "steady_frictional_power_W": richardson([r["steady"]["frictional_power_W"] for r in fine]),
-        "steady_work_per_element": field_convergence([r["steady"]["work_density_J_per_m2"] for r in fine]),
-        "start_up_frictional_work_J": richardson([r["start_up"]["frictional_work_J"] for r in fine]),
-        "rough_frictional_work_J": richardson([r["rough"]["frictional_work_J"] for r in fine]),
-        "rough_work_per_rail_cell": field_convergence([r["rough"]["rail_work_J_per_m2"] for r in fine]),
-    }
+        grid_case = GridCase(n, contact)
+        for case in cases:
+            t0 = time.perf_counter()
+            results[case].append(sec4_1_passage(n) if case == "passage" else getattr(grid_case, case)())
+            seconds[f"{case}_{n}"] = time.perf_counter() - t0
+            log(f"{case} on {n} x {n}: {seconds[f'{case}_{n}']:.0f} s")
+    out = {"elements": list(elements), "element_mm": [1e3 * PATCH_M / n for n in elements], "seconds": seconds}
+    for case in cases:
+        for quantity, estimate in QUANTITIES[case].items():
+            out[f"{case}.{quantity}"] = estimate([r[quantity] for r in results[case]])
+    return out
 
 
 def main(argv=None) -> int:
@@ -147,8 +189,14 @@ def main(argv=None) -> int:
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("-o", "--output", help="JSON file (default: stdout)")
+    parser.add_argument("--elements", type=int, nargs="+", default=[21, 42, 84],
+                        help="elements per side, each twice the one before (default 21 42 84)")
+    parser.add_argument("--cases", nargs="+", choices=CASES, default=list(CASES))
     args = parser.parse_args(argv)
-    text = json.dumps(run(log=lambda line: print(line, file=sys.stderr)), indent=1)
+    if len(args.elements) not in (2, 3) or any(b != 2 * a for a, b in zip(args.elements, args.elements[1:])) \
+            or args.elements[0] != PAPER_ELEMENTS:
+        parser.error("--elements: 21 and then each twice the one before, two or three grids")
+    text = json.dumps(run(args.elements, args.cases, log=lambda line: print(line, file=sys.stderr)), indent=1)
     if args.output:
         with atomic_output(args.output) as tmp:
             tmp.write_text(text + "\n")

@@ -97,7 +97,7 @@ class FastContactSolver(ContactSolver):
 
     def steady(self, pressure, rigid_slip):
         """Fixed point of transient steps, each solved ten times tighter than the fixed point asks and
-        warm-started from the last step alone (extrapolated warm starts kept a strip from settling)."""
+        warm-started from the last step alone (extrapolated warm starts kept Carter's strip from settling)."""
         default = self._tangential.relative_tolerance
         self._tangential.relative_tolerance = 0.1 * self.steady_tolerance
         self._tangential.extrapolate = False

@@ -284,14 +284,30 @@ class GatheredBlocks:
 
 class _LastStep:
     """The traction a step returned, the displacement difference A p it produces on its contact, and
-    the traction it started from when that was the step before's (else None)."""
+    the tractions of the rolling steps before it (most recent first, at most two)."""
 
     def __init__(self, traction: np.ndarray, displacement: np.ndarray, contact: np.ndarray,
-                 before: np.ndarray | None):
+                 earlier: list[np.ndarray]):
         self.traction = traction
         self.displacement = displacement
         self.contact = contact
-        self.before = before
+        self.earlier = earlier
+
+
+def extrapolated_start(history: list[np.ndarray], iy: np.ndarray, ix: np.ndarray) -> np.ndarray:
+    """The traction (2, n) at the elements (iy, ix) extrapolated in time from the last steps' tractions
+    (most recent first): quadratically where the last three steps had traction there, linearly where
+    only the last two had, else the last one's."""
+    p = [h[:, iy, ix] for h in history]
+    start = p[0].copy()
+    has = [np.any(q != 0.0, axis=0) for q in p]
+    if len(p) >= 2:
+        two = has[0] & has[1]
+        start[:, two] = 2.0 * p[0][:, two] - p[1][:, two]
+    if len(p) == 3:
+        three = two & has[2]
+        start[:, three] = 3.0 * p[0][:, three] - 3.0 * p[1][:, three] + p[2][:, three]
+    return start
 
 
 class GaussSeidelTangentialSolver:
@@ -310,7 +326,7 @@ class GaussSeidelTangentialSolver:
         self.relative_tolerance = relative_tolerance  # of max |p_tau|: 1e-3 of the agreement required
         self.max_sweeps = max_sweeps
         self.anderson_memory = anderson_memory
-        self.extrapolate = True  # warm start extrapolated from the last two steps (off for steady rolling)
+        self.extrapolate = True  # warm start extrapolated from the last steps (off for steady rolling)
         self.last_sweeps = 0
         self._kt = tuple(np.ascontiguousarray(k.T) for k in (kernels.xx, kernels.yy, kernels.xy))
         self._blocks = SlotBlocks(self._kt, self.grid.shape) if update_blocks else GatheredBlocks(self._kt, self.grid.shape)
@@ -343,17 +359,17 @@ class GaussSeidelTangentialSolver:
         by = rigid_slip[1, iy, ix] - previous_displacement[1, iy, ix]
         last = self._last
         carried = last is not None and initial_traction is not None and last.traction is initial_traction
+        history = [initial_traction] + last.earlier if carried else []
         if initial_traction is None:
             px, py = np.zeros(iy.size), np.zeros(iy.size)
+        elif self.extrapolate and carried and np.array_equal(last.contact, contact):
+            # the contact holds: the traction at a grid position changes smoothly with the load. Over a
+            # smooth rail 6.6 sweeps per step instead of 9.9 with the last traction alone; over the
+            # roughness, where the contact set changes at almost every step, extrapolating did not pay
+            # (19.3 sweeps linearly, 20.1 quadratically, 18.7 without; measured on 0.3 m)
+            px, py = extrapolated_start(history, iy, ix)
         else:
             px, py = initial_traction[0, iy, ix].copy(), initial_traction[1, iy, ix].copy()
-        if self.extrapolate and carried and last.before is not None:
-            # linear extrapolation in time where both earlier steps had traction: over a smooth rail
-            # 7.5 sweeps per step instead of 9.9, over the roughness 19.3 instead of 18.7 (measured)
-            before = last.before[:, iy, ix]
-            both = ((before[0] != 0.0) | (before[1] != 0.0)) & ((px != 0.0) | (py != 0.0))
-            px[both] += px[both] - before[0, both]
-            py[both] += py[both] - before[1, both]
         sx, sy, stick, sweeps, converged = _gauss_seidel(B, order, bound, bx, by, px, py, self.relative_tolerance,
                                                          self.max_sweeps, self.anderson_memory)
         if not converged:
@@ -364,5 +380,5 @@ class GaussSeidelTangentialSolver:
         stick_grid[iy, ix] = stick
         displacement = np.zeros((2,) + g.shape)
         displacement[0, iy, ix], displacement[1, iy, ix] = sx - bx, sy - by
-        self._last = _LastStep(traction, displacement, contact, initial_traction if carried else None)
+        self._last = _LastStep(traction, displacement, contact, history[:2])
         return TangentialSolution(traction, slip, stick_grid)
