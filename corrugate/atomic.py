@@ -56,3 +56,12 @@ def fsync(path: str | Path) -> None:
         os.fsync(fd)
     finally:
         os.close(fd)
+
+
+def write_or_print(text: str, path: str | Path | None) -> None:
+    """The text of a command's result into `path` (atomically), or onto stdout without one."""
+    if path:
+        with atomic_output(path) as tmp:
+            tmp.write_text(text)
+    else:
+        print(text, end="")

@@ -31,7 +31,7 @@ import time
 
 import numpy as np
 
-from .atomic import atomic_output
+from .atomic import write_or_print
 from .contact import ContactGrid, TransientRolling, make_solver, quadratic_gap
 from .irregularities import roughness
 from .wear import RailWork
@@ -197,11 +197,7 @@ def main(argv=None) -> int:
             or args.elements[0] != PAPER_ELEMENTS:
         parser.error("--elements: 21 and then each twice the one before, two or three grids")
     text = json.dumps(run(args.elements, args.cases, log=lambda line: print(line, file=sys.stderr)), indent=1)
-    if args.output:
-        with atomic_output(args.output) as tmp:
-            tmp.write_text(text + "\n")
-    else:
-        print(text)
+    write_or_print(text + "\n", args.output)
     return 0
 
 

@@ -15,7 +15,7 @@ import json
 import sys
 from pathlib import Path
 
-from .atomic import atomic_output
+from .atomic import write_or_print
 
 
 def flatten(numbers, prefix: str = "") -> dict[str, float]:
@@ -67,11 +67,7 @@ def main(argv=None) -> int:
             return 2
     short, full = numbers
     text = comparison_table(short, full, "make paper", "make paper-full")
-    if args.output:
-        with atomic_output(args.output) as tmp:
-            tmp.write_text(text)
-    else:
-        print(text, end="")
+    write_or_print(text, args.output)
     return 0
 
 

@@ -24,7 +24,7 @@ from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_in_ba
                        interior_slice, maximum_depth_line, peak_to_trough_m, profile_wavelength_band_m,
                        sleeper_span_profile, undulation)
 from .dynamics import VehicleTrackParameters, natural_frequencies_Hz, spectrum_peaks
-from .atomic import atomic_output
+from .atomic import write_or_print
 from .passage import centre_line
 from .store import open_results
 
@@ -263,11 +263,7 @@ def main(argv=None) -> int:
     else:
         parser.error("give the folder of the paper's results files, or --wear-scale-check FILE ...")
     text = json.dumps(numbers, indent=1)
-    if args.output:
-        with atomic_output(args.output) as tmp:
-            tmp.write_text(text + "\n")
-    else:
-        print(text)
+    write_or_print(text + "\n", args.output)
     return 0
 
 

@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import h5py
+import yaml
 import numpy as np
 from typer.testing import CliRunner
 
@@ -74,3 +75,28 @@ def test_info_on_a_file_that_is_not_results_exits_2(tmp_path):
     bogus.write_text("not hdf5")
     result = runner.invoke(app, ["info", str(bogus)])
     assert result.exit_code == 2 and len(result.stderr.strip().splitlines()) == 1
+
+
+def test_analysed_length_override_sets_the_rail_grid(tmp_path):
+    """`make paper-full`'s override: 0.04 m instead of the file's 0.03 m gives 50 rail cells of 0.8 mm,
+    and the stored scenario says 0.04."""
+    scenario = tmp_path / "tiny.yaml"
+    scenario.write_text(TINY)
+    out = tmp_path / "tiny.h5"
+    result = runner.invoke(app, ["run", str(scenario), "-o", str(out), "--no-progress", "--passages", "1",
+                                 "--analysed-length-m", "0.04"])
+    assert result.exit_code == 0, result.stderr
+    with h5py.File(out, "r") as f:
+        assert f["wear_depth_m"].shape[-1] == 50
+        assert yaml.safe_load(f.attrs["scenario_yaml"])["rail"]["analysed_length_m"] == 0.04
+
+
+def test_bad_analysed_length_is_one_line_naming_the_field(tmp_path):
+    scenario = tmp_path / "tiny.yaml"
+    scenario.write_text(TINY)
+    out = tmp_path / "tiny.h5"
+    result = runner.invoke(app, ["run", str(scenario), "-o", str(out), "--no-progress", "--analysed-length-m", "0.001"])
+    assert result.exit_code == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: rail.analysed_length_m:")
+    assert not out.exists()
