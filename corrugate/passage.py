@@ -17,7 +17,8 @@ Order of things in passage k:
    rail grid, over cells s .. s + nx - 1 at step s = 0 .. n - nx, so its centre is at
    x_P = (s + nx/2) dx and the wheel moves in +x. The normal force is P cos(delta) (Eq. 5); the gap is
    the quadratic geometry plus the rail surface under the window. The tangential state starts from the
-   steady-rolling solution of the first step (no start-up artefact) and again after any loss of contact.
+   steady-rolling solution of the first step (no start-up artefact) and again after any loss of contact;
+   the solver forgets what earlier passages left (ContactSolver.reset), so a resumed run is bit-identical.
 4. Wear: each step's frictional work density |S . p| (Eq. 8) is laid onto the rail cells under the
    elements; the passage's wear depth is Cw |S p| / rho (Eq. 10) summed over the steps, times the wear
    scale. Cells within nx - 1 of either end are passed by fewer elements and wear less (end effect).
@@ -192,6 +193,7 @@ def _run_passage(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float,
     total_work = 0.0
     if setup.solve_contact:
         normal_force = load * np.cos(setup.contact_angle_rad)
+        setup.solver.reset()
         rolling = TransientRolling(setup.solver, setup.creepage, step_length_m=dx, speed_m_per_s=speed_m_per_s)
         dt = rolling.time_step
         lateral = None

@@ -63,6 +63,10 @@ class ActiveSetNormalSolver:
         self._active: np.ndarray | None = None
         self._factor_for = ContactSetCache(lambda active: _ContactSetFactor(self.A, active))
 
+    def reset(self) -> None:
+        """Start the next solve from the median of the gap, as the first one."""
+        self._active = None
+
     def solve(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
         h = np.asarray(gap, dtype=float).reshape(-1)
         if normal_force <= 0.0:

@@ -279,6 +279,12 @@ class UpdatedActiveSetNormalSolver:
         self._factor = UpdatedCholesky(normal_matrix)
         self._started = False  # whether the factor holds the last solve's contact set
 
+    def reset(self) -> None:
+        """Start from an empty factor: the next solve factors its first trial set from scratch."""
+        self._factor.state[:] = 0
+        self._factor.in_set[:] = False
+        self._started = False
+
     def solve(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
         h = np.asarray(gap, dtype=float).reshape(-1)
         if normal_force <= 0.0:

@@ -84,6 +84,12 @@ class SlotBlocks:
         self._contact: np.ndarray | None = None  # the mask of the last call and its sweep order
         self._order: np.ndarray | None = None
 
+    def reset(self) -> None:
+        """No element holds a slot; the next contact set fills them in element order."""
+        self._slot_of[:] = -1
+        self.size = 0
+        self._contact = self._order = None
+
     def _reserve(self, n: int) -> None:
         capacity = self._B.shape[0]
         if n <= capacity:

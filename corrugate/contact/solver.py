@@ -62,6 +62,10 @@ class ContactSolver(ABC):
         """Steady rolling: the traction that repeats itself from one rolling step to the next."""
         return self.steady_fixed_point(pressure, rigid_slip)
 
+    def reset(self) -> None:
+        """Forget what earlier solves left behind (factors, warm starts): a passage starts afresh, so
+        that a resumed run repeats an uninterrupted one bit for bit."""
+
     #: fixed point of transient steps reached when no traction changes by more than this times max |p_tau|
     steady_tolerance = 1e-8
 
@@ -109,6 +113,11 @@ class FastContactSolver(ContactSolver):
 
     def _solve_normal(self, gap, normal_force):
         return self._normal.solve(gap, normal_force)
+
+    def reset(self):
+        """The updated factor and slots carry the rounding of every earlier update: start them anew."""
+        self._normal.reset()
+        self._tangential.reset()
 
     def tangential_step(self, pressure, rigid_slip, previous_displacement, initial_traction=None):
         return self._tangential.step(pressure, rigid_slip, previous_displacement, initial_traction)

@@ -272,6 +272,9 @@ class GatheredBlocks:
         self._ny, self._nx = shape
         self._gathered = ContactSetCache(self._gather)
 
+    def reset(self) -> None:
+        """Nothing to forget: the blocks of a contact set are the same whenever gathered."""
+
     def _gather(self, contact: np.ndarray) -> tuple[ContactElements, np.ndarray, np.ndarray]:
         el = ContactElements(contact)
         return el, gather_blocks(*self._kt, self._ny, self._nx, el.iy, el.ix), np.arange(el.size)
@@ -331,6 +334,11 @@ class GaussSeidelTangentialSolver:
         self._kt = tuple(np.ascontiguousarray(k.T) for k in (kernels.xx, kernels.yy, kernels.xy))
         self._blocks = SlotBlocks(self._kt, self.grid.shape) if update_blocks else GatheredBlocks(self._kt, self.grid.shape)
         self._last: _LastStep | None = None
+
+    def reset(self) -> None:
+        """Forget the last steps (warm starts, u') and the slots."""
+        self._last = None
+        self._blocks.reset()
 
     def previous_displacement(self, traction: np.ndarray, at: np.ndarray) -> np.ndarray:
         """u' (2, ny, nx) on the elements in `at`: the displacement that the previous step's traction
