@@ -297,20 +297,31 @@ class _LastStep:
         self.earlier = earlier
 
 
-def extrapolated_start(history: list[np.ndarray], iy: np.ndarray, ix: np.ndarray) -> np.ndarray:
-    """The traction (2, n) at the elements (iy, ix) extrapolated in time from the last steps' tractions
-    (most recent first): quadratically where the last three steps had traction there, linearly where
-    only the last two had, else the last one's."""
-    p = [h[:, iy, ix] for h in history]
-    start = p[0].copy()
-    has = [np.any(q != 0.0, axis=0) for q in p]
-    if len(p) >= 2:
-        two = has[0] & has[1]
-        start[:, two] = 2.0 * p[0][:, two] - p[1][:, two]
-    if len(p) == 3:
-        three = two & has[2]
-        start[:, three] = 3.0 * p[0][:, three] - 3.0 * p[1][:, three] + p[2][:, three]
+@njit(cache=True)
+def _extrapolated_start(p0, p1, p2, count, iy, ix):
+    """The traction (2, n) at the elements (iy, ix) extrapolated in time from the last `count` steps'
+    tractions p0, p1, p2 (most recent first; the missing ones are not read): quadratically where the
+    last three steps had traction there, linearly where only the last two had, else the last one's."""
+    start = np.empty((2, iy.size))
+    for a in range(iy.size):
+        y, x = iy[a], ix[a]
+        for q in range(2):
+            start[q, a] = p0[q, y, x]
+        if count < 2 or (p0[0, y, x] == 0.0 and p0[1, y, x] == 0.0) or (p1[0, y, x] == 0.0 and p1[1, y, x] == 0.0):
+            continue
+        if count == 3 and (p2[0, y, x] != 0.0 or p2[1, y, x] != 0.0):
+            for q in range(2):
+                start[q, a] = 3.0 * p0[q, y, x] - 3.0 * p1[q, y, x] + p2[q, y, x]
+        else:
+            for q in range(2):
+                start[q, a] = 2.0 * p0[q, y, x] - p1[q, y, x]
     return start
+
+
+def extrapolated_start(history: list[np.ndarray], iy: np.ndarray, ix: np.ndarray) -> np.ndarray:
+    """_extrapolated_start over the tractions in `history` (most recent first, one to three)."""
+    padded = history + [history[0]] * (3 - len(history))
+    return _extrapolated_start(padded[0], padded[1], padded[2], len(history), iy, ix)
 
 
 class GaussSeidelTangentialSolver:
