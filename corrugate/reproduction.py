@@ -24,7 +24,7 @@ from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_in_ba
                        interior_slice, maximum_depth_line, peak_to_trough_m, profile_wavelength_band_m,
                        sleeper_span_profile, undulation)
 from .dynamics import natural_frequencies_Hz, spectrum_peaks
-from .atomic import atomic_output
+from .atomic import write_or_print
 from .passage import centre_line
 from .store import open_results
 
@@ -277,11 +277,7 @@ def main(argv=None) -> int:
 def write_json(numbers: dict, output=None) -> None:
     """The numbers as indented JSON into `output` (atomically) or, without one, on stdout."""
     text = json.dumps(numbers, indent=1)
-    if output:
-        with atomic_output(output) as tmp:
-            tmp.write_text(text + "\n")
-    else:
-        print(text)
+    write_or_print(text + "\n", output)
 
 
 if __name__ == "__main__":

@@ -99,14 +99,18 @@ def test_nothing_changes_before_the_dip_beyond_the_contact_grids_reach(runs):
 def test_backward_traffic_mirrors_the_forward_undulation_to_lower_x(runs):
     """The dip placed at the mirror position and run backward: the wear is the forward wear reversed
     along the rail (and across it: the rail turned by 180 degrees), the undulation lies at lower x
-    (downstream -x) with the same RMS by distance. 1e-9: with a whole sleeper pitch of rail the turned
-    frame is the forward frame, so only the order of the arithmetic differs."""
+    (downstream -x) with the same RMS by distance. With a whole sleeper pitch of rail the turned frame
+    is the forward frame, so only the order of the arithmetic differs; the iterative tangential solver
+    (stopping at 1e-6 of max |p_tau|, warm-started by extrapolation from the last steps) turns that
+    rounding into differences up to its tolerance: 1e-6 of the largest wear (measured 2.2e-7)."""
     forward, backward = runs[SPEEDS[0]], runs["backward"]
     assert backward["rolling_direction"].tolist() == [-1.0]
     assert np.all(np.diff(backward["contact_position_m"][0]) < 0)
     mirrored = backward["wear_depth_m"][0][::-1, ::-1]
-    np.testing.assert_allclose(mirrored, forward["wear_depth_m"][0], rtol=1e-9, atol=1e-9 * mirrored.max())
+    np.testing.assert_allclose(mirrored, forward["wear_depth_m"][0], rtol=0, atol=1e-6 * mirrored.max())
     passage, down = _downstream(backward)
     assert passage["downstream"] == "-x"
-    np.testing.assert_allclose(down["rms_by_distance_m"], _downstream(forward)[1]["rms_by_distance_m"], rtol=1e-6)
+    # the RMS of a difference bounded by the wear's tolerance differs by at most that bound (measured 1e-14 m)
+    np.testing.assert_allclose(down["rms_by_distance_m"], _downstream(forward)[1]["rms_by_distance_m"], rtol=0,
+                               atol=1e-6 * mirrored.max())
     assert passage["+x"]["rms_m"] < 1e-2 * down["rms_m"], "upstream (+x for a backward passage): none from the dip"

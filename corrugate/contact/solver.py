@@ -17,6 +17,7 @@ from ..errors import InputError
 from .grid import ContactGrid, Material
 from .influence import InfluenceKernels
 from .normal import ActiveSetNormalSolver
+from .normal_update import UpdatedActiveSetNormalSolver
 from .solution import ContactAreaAtGridEdge, NormalSolution, SolverDidNotConverge, TangentialSolution
 from .tangential import GaussSeidelTangentialSolver
 
@@ -61,6 +62,10 @@ class ContactSolver(ABC):
         """Steady rolling: the traction that repeats itself from one rolling step to the next."""
         return self.steady_fixed_point(pressure, rigid_slip)
 
+    def reset(self) -> None:
+        """Forget what earlier solves left behind (factors, warm starts): a passage starts afresh, so
+        that a resumed run repeats an uninterrupted one bit for bit."""
+
     #: fixed point of transient steps reached when no traction changes by more than this times max |p_tau|
     steady_tolerance = 1e-8
 
@@ -87,22 +92,32 @@ class FastContactSolver(ContactSolver):
     backend = "fast"
     steady_tolerance = 1e-7
 
-    def __init__(self, grid: ContactGrid, material: Material, friction: float):
+    def __init__(self, grid: ContactGrid, material: Material, friction: float, update: bool = True):
+        """update=False: factors and coefficient blocks built anew per contact set (the reference path
+        that benchmarks and tests compare with) instead of updated as elements join and leave."""
         super().__init__(grid, material, friction)
-        self._normal = ActiveSetNormalSolver(grid, self.kernels.normal_matrix)
-        self._tangential = GaussSeidelTangentialSolver(self.kernels, friction)
+        self._normal = (UpdatedActiveSetNormalSolver if update else ActiveSetNormalSolver)(grid, self.kernels.normal_matrix)
+        self._tangential = GaussSeidelTangentialSolver(self.kernels, friction, update_blocks=update)
 
     def steady(self, pressure, rigid_slip):
-        """Fixed point of transient steps, each solved ten times tighter than the fixed point asks."""
+        """Fixed point of transient steps, each solved ten times tighter than the fixed point asks and
+        warm-started from the last step alone (extrapolated warm starts kept Carter's strip from settling)."""
         default = self._tangential.relative_tolerance
         self._tangential.relative_tolerance = 0.1 * self.steady_tolerance
+        self._tangential.extrapolate = False
         try:
             return self.steady_fixed_point(pressure, rigid_slip)
         finally:
             self._tangential.relative_tolerance = default
+            self._tangential.extrapolate = True
 
     def _solve_normal(self, gap, normal_force):
         return self._normal.solve(gap, normal_force)
+
+    def reset(self):
+        """The updated factor and slots carry the rounding of every earlier update: start them anew."""
+        self._normal.reset()
+        self._tangential.reset()
 
     def tangential_step(self, pressure, rigid_slip, previous_displacement, initial_traction=None):
         return self._tangential.step(pressure, rigid_slip, previous_displacement, initial_traction)

@@ -27,6 +27,7 @@ from numba import njit
 
 from .cache import ContactSetCache
 from .influence import InfluenceKernels
+from .slot_blocks import SlotBlocks, leading_edge_first
 from .solution import SolverDidNotConverge, TangentialSolution
 
 
@@ -77,24 +78,40 @@ def gather_blocks(ktxx, ktyy, ktxy, ny, nx, iy, ix):
 
 
 @njit(cache=True)
-def _displacement_at(ktxx, ktyy, ktxy, ny, nx, fy, fx, shift_x, sy, sx, qx, qy):
-    """Displacement difference at the field elements (fy, fx) moved shift_x elements along x, from the
-    tractions (qx, qy) on the source elements (sy, sx), straight from the Toeplitz kernels."""
-    ux = np.zeros(fy.size)
-    uy = np.zeros(fy.size)
-    for a in range(fy.size):
-        for c in range(sy.size):
-            kx = fx[a] - sx[c] + nx + shift_x
-            ky = fy[a] - sy[c] + ny - 1
-            ux[a] += ktxx[kx, ky] * qx[c] + ktxy[kx, ky] * qy[c]
-            uy[a] += ktxy[kx, ky] * qx[c] + ktyy[kx, ky] * qy[c]
-    return ux, uy
+def _previous_displacement(ktxx, ktyy, ktxy, at, sources, traction, displacement, carried):
+    """u' (2, ny, nx) on the elements in `at`: the displacement difference that the traction on the
+    elements in `sources` produces one element ahead. With `carried`, `displacement` holds it on the
+    sources themselves (the last step's A p), so an element whose neighbour ahead is a source copies
+    it; the others are summed straight from the Toeplitz kernels."""
+    ny, nx = at.shape
+    u = np.zeros((2, ny, nx))
+    for y in range(ny):
+        for x in range(nx):
+            if not at[y, x]:
+                continue
+            if carried and x + 1 < nx and sources[y, x + 1]:
+                u[0, y, x] = displacement[0, y, x + 1]
+                u[1, y, x] = displacement[1, y, x + 1]
+                continue
+            ux = 0.0
+            uy = 0.0
+            for sy in range(ny):
+                for sx in range(nx):
+                    if sources[sy, sx]:
+                        kx = x - sx + nx + 1
+                        ky = y - sy + ny - 1
+                        qx, qy = traction[0, sy, sx], traction[1, sy, sx]
+                        ux += ktxx[kx, ky] * qx + ktxy[kx, ky] * qy
+                        uy += ktxy[kx, ky] * qx + ktyy[kx, ky] * qy
+            u[0, y, x] = ux
+            u[1, y, x] = uy
+    return u
 
 
 @njit(cache=True, fastmath=True)
 def _apply(B, qx, qy):
     """(u_x, u_y) = A q with the blocks of gather_blocks."""
-    n = B.shape[2]
+    n = qx.size
     ux = np.zeros(n)
     uy = np.zeros(n)
     for c in range(qx.size):
@@ -109,14 +126,13 @@ def _apply(B, qx, qy):
 
 
 @njit(cache=True, fastmath=True)
-def _sweep(B, bound, sx, sy, px, py, stick, skip):
-    """One Gauss-Seidel sweep in list order, (px, py) and the slip (sx, sy) updated in place.
-
-    Returns (largest change, largest traction)."""
+def _sweep(B, order, bound, sx, sy, px, py, stick, skip):
+    """One Gauss-Seidel sweep over the elements in `order`, (px, py) and the slip (sx, sy) updated in
+    place. Returns (largest change, largest traction)."""
     n = bound.size
     largest = 0.0
     scale = 0.0
-    for j in range(n):
+    for j in order:
         dxx = B[j, 0, j]
         dyy = B[j, 2, j]
         rx = sx[j] - dxx * px[j]
@@ -176,7 +192,7 @@ def _anderson_mix(G, S, F, count, px, py, sx, sy):
 
 
 @njit(cache=True)
-def _gauss_seidel(B, bound, bx, by, px, py, relative_tolerance, max_sweeps, memory):
+def _gauss_seidel(B, order, bound, bx, by, px, py, relative_tolerance, max_sweeps, memory):
     """Block Gauss-Seidel over the contact elements, accelerated by Anderson mixing of the last
     `memory` sweeps (40% fewer sweeps on the paper's case, measured); (px, py) updated in place.
 
@@ -205,7 +221,7 @@ def _gauss_seidel(B, bound, bx, by, px, py, relative_tolerance, max_sweeps, memo
         sweeps = sweep + 1
         old_x[:] = px
         old_y[:] = py
-        largest, scale = _sweep(B, bound, sx, sy, px, py, stick, 0.1 * relative_tolerance * scale)
+        largest, scale = _sweep(B, order, bound, sx, sy, px, py, stick, 0.1 * relative_tolerance * scale)
         if largest <= relative_tolerance * scale:
             converged = True
             break
@@ -238,7 +254,7 @@ class ContactElements:
 
     def __init__(self, mask: np.ndarray):
         iy, ix = np.nonzero(mask)
-        order = np.lexsort((iy, -ix))
+        order = leading_edge_first(iy, ix)
         self.iy = iy[order].astype(np.int64)
         self.ix = ix[order].astype(np.int64)
 
@@ -247,13 +263,65 @@ class ContactElements:
         return self.iy.size
 
 
-class _LastStep:
-    """The traction a step returned and the displacement difference A p it produces on its contact."""
+class GatheredBlocks:
+    """The coefficient blocks gathered anew per contact set, the last ones kept (the reference path;
+    slot_blocks.SlotBlocks updates them instead)."""
 
-    def __init__(self, traction: np.ndarray, displacement: np.ndarray, contact: np.ndarray):
+    def __init__(self, kt: tuple[np.ndarray, np.ndarray, np.ndarray], shape: tuple[int, int]):
+        self._kt = kt
+        self._ny, self._nx = shape
+        self._gathered = ContactSetCache(self._gather)
+
+    def reset(self) -> None:
+        """Nothing to forget: the blocks of a contact set are the same whenever gathered."""
+
+    def _gather(self, contact: np.ndarray) -> tuple[ContactElements, np.ndarray, np.ndarray]:
+        el = ContactElements(contact)
+        return el, gather_blocks(*self._kt, self._ny, self._nx, el.iy, el.ix), np.arange(el.size)
+
+    def for_contact(self, contact: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(iy, ix) of the contact elements, their coefficient blocks and the sweep order."""
+        el, B, order = self._gathered(contact)
+        return el.iy, el.ix, B, order
+
+
+class _LastStep:
+    """The traction a step returned, the displacement difference A p it produces on its contact, and
+    the tractions of the rolling steps before it (most recent first, at most two)."""
+
+    def __init__(self, traction: np.ndarray, displacement: np.ndarray, contact: np.ndarray,
+                 earlier: list[np.ndarray]):
         self.traction = traction
         self.displacement = displacement
         self.contact = contact
+        self.earlier = earlier
+
+
+@njit(cache=True)
+def _extrapolated_start(p0, p1, p2, count, iy, ix):
+    """The traction (2, n) at the elements (iy, ix) extrapolated in time from the last `count` steps'
+    tractions p0, p1, p2 (most recent first; the missing ones are not read): quadratically where the
+    last three steps had traction there, linearly where only the last two had, else the last one's."""
+    start = np.empty((2, iy.size))
+    for a in range(iy.size):
+        y, x = iy[a], ix[a]
+        for q in range(2):
+            start[q, a] = p0[q, y, x]
+        if count < 2 or (p0[0, y, x] == 0.0 and p0[1, y, x] == 0.0) or (p1[0, y, x] == 0.0 and p1[1, y, x] == 0.0):
+            continue
+        if count == 3 and (p2[0, y, x] != 0.0 or p2[1, y, x] != 0.0):
+            for q in range(2):
+                start[q, a] = 3.0 * p0[q, y, x] - 3.0 * p1[q, y, x] + p2[q, y, x]
+        else:
+            for q in range(2):
+                start[q, a] = 2.0 * p0[q, y, x] - p1[q, y, x]
+    return start
+
+
+def extrapolated_start(history: list[np.ndarray], iy: np.ndarray, ix: np.ndarray) -> np.ndarray:
+    """_extrapolated_start over the tractions in `history` (most recent first, one to three)."""
+    padded = history + [history[0]] * (3 - len(history))
+    return _extrapolated_start(padded[0], padded[1], padded[2], len(history), iy, ix)
 
 
 class GaussSeidelTangentialSolver:
@@ -264,46 +332,32 @@ class GaussSeidelTangentialSolver:
     ahead of J; only elements whose neighbour ahead was out of contact are summed from the kernels."""
 
     def __init__(self, kernels: InfluenceKernels, friction: float,
-                 relative_tolerance: float = 1e-6, max_sweeps: int = 10000, anderson_memory: int = 4):
+                 relative_tolerance: float = 1e-6, max_sweeps: int = 10000, anderson_memory: int = 4,
+                 update_blocks: bool = True):
         self.kernels = kernels
         self.grid = kernels.grid
         self.friction = friction
         self.relative_tolerance = relative_tolerance  # of max |p_tau|: 1e-3 of the agreement required
         self.max_sweeps = max_sweeps
         self.anderson_memory = anderson_memory
+        self.extrapolate = True  # warm start extrapolated from the last steps (off for steady rolling)
         self._kt = tuple(np.ascontiguousarray(k.T) for k in (kernels.xx, kernels.yy, kernels.xy))
-        self._contact_blocks = ContactSetCache(self._gather)
+        self._blocks = SlotBlocks(self._kt, self.grid.shape) if update_blocks else GatheredBlocks(self._kt, self.grid.shape)
         self._last: _LastStep | None = None
 
-    def _gather(self, contact: np.ndarray) -> tuple[ContactElements, np.ndarray]:
-        """The ordered contact elements and their coefficient blocks."""
-        el = ContactElements(contact)
-        return el, gather_blocks(*self._kt, self.grid.ny, self.grid.nx, el.iy, el.ix)
+    def reset(self) -> None:
+        """Forget the last steps (warm starts, u') and the slots."""
+        self._last = None
+        self._blocks.reset()
 
     def previous_displacement(self, traction: np.ndarray, at: np.ndarray) -> np.ndarray:
         """u' (2, ny, nx) on the elements in `at`: the displacement that the previous step's traction
         produces one element ahead (Eq. 3), zero elsewhere."""
-        g = self.grid
-        u = np.zeros((2,) + g.shape)
         last = self._last
         carried = last is not None and last.traction is traction
-        fy, fx = np.nonzero(at)
-        jy, jx = np.nonzero(last.contact if carried else np.any(traction != 0.0, axis=0))
-        if fy.size == 0 or jy.size == 0:
-            return u
-        missing = np.ones(fy.size, dtype=bool)
         if carried:
-            ahead = fx + 1
-            known = ahead < g.nx
-            known[known] = last.contact[fy[known], ahead[known]]
-            u[:, fy[known], fx[known]] = last.displacement[:, fy[known], ahead[known]]
-            missing = ~known
-        if missing.any():
-            my, mx = fy[missing].astype(np.int64), fx[missing].astype(np.int64)
-            ux, uy = _displacement_at(*self._kt, g.ny, g.nx, my, mx, 1, jy.astype(np.int64), jx.astype(np.int64),
-                                      traction[0, jy, jx], traction[1, jy, jx])
-            u[0, my, mx], u[1, my, mx] = ux, uy
-        return u
+            return _previous_displacement(*self._kt, at, last.contact, traction, last.displacement, True)
+        return _previous_displacement(*self._kt, at, np.any(traction != 0.0, axis=0), traction, traction, False)
 
     def step(self, pressure: np.ndarray, rigid_slip: np.ndarray, previous_displacement: np.ndarray,
              initial_traction: np.ndarray | None = None) -> TangentialSolution:
@@ -317,16 +371,24 @@ class GaussSeidelTangentialSolver:
         if not contact.any():
             self._last = None
             return TangentialSolution(traction, slip, stick_grid)
-        el, B = self._contact_blocks(contact)
-        iy, ix = el.iy, el.ix
+        iy, ix, B, order = self._blocks.for_contact(contact)
         bound = bound_grid[iy, ix]
         bx = rigid_slip[0, iy, ix] - previous_displacement[0, iy, ix]
         by = rigid_slip[1, iy, ix] - previous_displacement[1, iy, ix]
+        last = self._last
+        carried = last is not None and initial_traction is not None and last.traction is initial_traction
+        history = [initial_traction] + last.earlier if carried else []
         if initial_traction is None:
             px, py = np.zeros(iy.size), np.zeros(iy.size)
+        elif self.extrapolate and carried and np.array_equal(last.contact, contact):
+            # the contact holds: the traction at a grid position changes smoothly with the load. Over a
+            # smooth rail 6.6 sweeps per step instead of 9.9 with the last traction alone; over the
+            # roughness, where the contact set changes at almost every step, extrapolating did not pay
+            # (19.3 sweeps linearly, 20.1 quadratically, 18.7 without; measured on 0.3 m)
+            px, py = extrapolated_start(history, iy, ix)
         else:
             px, py = initial_traction[0, iy, ix].copy(), initial_traction[1, iy, ix].copy()
-        sx, sy, stick, sweeps, converged = _gauss_seidel(B, bound, bx, by, px, py, self.relative_tolerance,
+        sx, sy, stick, sweeps, converged = _gauss_seidel(B, order, bound, bx, by, px, py, self.relative_tolerance,
                                                          self.max_sweeps, self.anderson_memory)
         if not converged:
             raise SolverDidNotConverge(f"tangential Gauss-Seidel did not converge in {sweeps} sweeps")
@@ -335,5 +397,5 @@ class GaussSeidelTangentialSolver:
         stick_grid[iy, ix] = stick
         displacement = np.zeros((2,) + g.shape)
         displacement[0, iy, ix], displacement[1, iy, ix] = sx - bx, sy - by
-        self._last = _LastStep(traction, displacement, contact)
+        self._last = _LastStep(traction, displacement, contact, history[:2])
         return TangentialSolution(traction, slip, stick_grid)
