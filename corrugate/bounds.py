@@ -51,6 +51,26 @@ MAX_CONTACT_ELEMENTS = 10_000
 #: a ratio of an oscillation to its mean (Eqs. 18, 19): 1 already takes the load or creepage to zero
 AmplitudeRatio = Annotated[float, Field(ge=0, le=1)]
 
+#: the depth of an irregularity of the rail surface [m] (a corrugation's amplitude, a scratch, a dip or
+#: step, the roughness's peak to valley): at most 10 mm either way. Rails are renewed at 9-12 mm of
+#: vertical head wear and dipped welds are ground at 1-2 mm; a local defect deeper (or a hump higher)
+#: than 10 mm is a broken rail or an obstacle, not a rail a wheel rolls over (and measured: a 10 mm dip
+#: 10 mm long already takes the contact to the edge of the contact grid at once).
+MAX_IRREGULARITY_DEPTH_M = 0.01
+IrregularityDepthM = Annotated[float, Field(ge=-MAX_IRREGULARITY_DEPTH_M, le=MAX_IRREGULARITY_DEPTH_M)]
+IrregularityAmplitudeM = Annotated[float, Field(ge=0, le=MAX_IRREGULARITY_DEPTH_M)]
+#: the probe corrugation of a growth map (b0 of Eq. 20) [m]: from an atom's size (measured on 5 cm of
+#: rail: 1e-10 m gives the H of 1e-8 m to 0.01 %, 1e-12 m to 0.3 %, 1e-300 m 0 / 0) to the deepest irregularity
+PROBE_AMPLITUDE_RANGE_M = (1e-10, MAX_IRREGULARITY_DEPTH_M)
+
+#: the most points of a sweep or passages of a growth map: each is at least one passage of the full
+#: model (seconds to minutes), 10 000 are days on a 100-core cluster, and validating them takes minutes
+MAX_POINTS = 10_000
+#: local Dask workers: a worker is one core's work, so more than this many per core only add processes
+MAX_WORKERS_PER_CORE = 4
+#: the memory a worker process needs (Python, numpy, numba, distributed, one point's arrays) [bytes]
+WORKER_MEMORY_BYTES = 0.5 * 2**30
+
 #: at most this share of the machine's physical memory for one array an input asks for
 MEMORY_SHARE = 0.5
 
@@ -69,6 +89,12 @@ def require_memory(field: str, n_bytes: float, what: str) -> None:
     if not n_bytes <= limit:
         raise InputError(field, f"{what} would need {n_bytes / 2**30:.3g} GiB of memory, more than "
                                 f"{limit / 2**30:.3g} GiB ({MEMORY_SHARE:.0%} of this machine's)")
+
+
+def require_count(field: str, n: int, limit: int, what: str) -> None:
+    """InputError naming `field` unless 1 <= n <= limit (`what`: the things counted, for the message)."""
+    if not 1 <= n <= limit:
+        raise InputError(field, f"must be 1 to {limit} {what} (got {n})")
 
 
 def require_positive_finite(field: str, value: float | None) -> None:

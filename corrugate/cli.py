@@ -191,16 +191,20 @@ def sweep(
     no_progress: bool = typer.Option(False, "--no-progress", help="No progress bar."),
 ):
     """Run every point of a parameter sweep on Dask; DIR/<point>.h5 each and the manifest DIR/sweep.csv."""
-    from .engine import dask_client
+    from .engine import check_cluster_options, dask_client
+    from .errors import InputError
     from .progress import points_progress
     from .sweep import MANIFEST, load_sweep, plan, run_sweep
 
+    check_cluster_options(workers, scheduler)
     points = load_sweep(sweep_file)
     directory = output if output is not None else Path("runs") / sweep_file.stem
-    if output is None or (directory.parent.is_dir() and not directory.exists()):
-        directory.mkdir(parents=True, exist_ok=True)  # the folder, not its parents, for -o
-    plan(points, directory, resume)
+    if directory.exists():
+        plan(points, directory, resume)
+    elif output is not None and not directory.parent.is_dir():
+        raise InputError("-o", f"directory {directory.parent} does not exist")  # the folder, not its parents
     with dask_client(workers, scheduler) as client, points_progress(enabled=not no_progress) as progress:
+        directory.mkdir(parents=True, exist_ok=True)  # once the cluster is there: nothing made before
         run_sweep(points, directory, client, resume=resume, progress=progress)
     failed = [p for p in points.points if p.status == "failed"]
     for p in failed:
@@ -221,6 +225,7 @@ def growth(
     probe_amplitude: Optional[float] = typer.Option(None, "--probe-amplitude", help="Probe b0 of Eq. (20) [m] "
                                                     "(default 0.5e-6, Sec. 4.1)."),
     output: Optional[Path] = typer.Option(None, "-o", "--output", help="Growth file (HDF5, dims speed x wavelength)."),
+    overwrite: bool = typer.Option(False, "--overwrite", help="Replace an existing growth file."),
     json_output: bool = typer.Option(False, "--json", help="Print the rates as one JSON object on stdout."),
     workers: Optional[int] = typer.Option(None, "--workers", help="Local worker processes (default: the cores)."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", help="An existing Dask scheduler, tcp://HOST:PORT."),
@@ -228,14 +233,17 @@ def growth(
 ):
     """Growth rate and drift per passage for each (speed, wavelength): one probe passage of the full model each."""
     from .config import load_scenario
-    from .engine import dask_client
+    from .engine import check_cluster_options, dask_client
     from .errors import InputError
     from .growth import DEFAULT_PROBE_AMPLITUDE_M, LINEARITY_TOLERANCE, growth_map, parse_values, plan_tasks, write_growth
     from .progress import points_progress
     from .simulation import check_output_path
 
+    check_cluster_options(workers, scheduler)
     if output is not None:
         output = check_output_path(output)
+        if output.exists() and not overwrite:
+            raise InputError("-o", f"{output} exists; use --overwrite to replace it")
     model = load_scenario(scenario)
     speed_list = parse_values(speeds, "--speeds")
     if speed_list is None:

@@ -27,8 +27,9 @@ from typing import Annotated, Literal, Optional, Union
 from pydantic import BaseModel, Field, ValidationError, field_validator, model_validator
 
 from .bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, MAX_SPEED_M_PER_S, AmplitudeRatio, ContactAngleDeg,
-                     CreepageRatio, ElementSizeM, FrictionCoefficient, NonNegativeFloat, PoissonRatio, PositiveFloat,
-                     RadiusM, ShearModulusPa, SpeedMPerS, SpinPerM, WheelsetAngleDeg, require_memory)
+                     CreepageRatio, ElementSizeM, FrictionCoefficient, IrregularityAmplitudeM, IrregularityDepthM,
+                     NonNegativeFloat, PoissonRatio, PositiveFloat, RadiusM, ShearModulusPa, SpeedMPerS, SpinPerM,
+                     WheelsetAngleDeg, require_memory)
 from .errors import InputError, from_validation_error
 
 #: Eq. (2): creepages of wheel 1 and wheel 2 (spin converted from 1/mm to 1/m).
@@ -261,7 +262,7 @@ class Periodic(_Model):
     kind: Literal["periodic"]
     wavelength_m: PositiveFloat = 0.08192
     width_m: PositiveFloat = 0.028
-    amplitude_m: NonNegativeFloat = 0.0005e-3
+    amplitude_m: IrregularityAmplitudeM = 0.0005e-3
     start_m: float = 0.0
     lateral_origin: Literal["band_edge", "contact_centre"] = "band_edge"
 
@@ -272,7 +273,7 @@ class Roughness(_Model):
     halves the generator's period and leaves only multiples of 2 among its values."""
 
     kind: Literal["roughness"]
-    peak_to_valley_m: NonNegativeFloat = 0.005e-3
+    peak_to_valley_m: IrregularityAmplitudeM = 0.005e-3
     seed: Annotated[int, Field(ge=1, lt=2**62)] = 1
     recycle_after: Annotated[int, Field(ge=1, lt=2**62)] = 50000
 
@@ -289,7 +290,7 @@ class Scratch(_Model):
 
     kind: Literal["scratch"]
     length_m: PositiveFloat = 0.03
-    depth_m: float = 0.01e-3
+    depth_m: IrregularityDepthM = 0.01e-3
     start_m: Optional[float] = Field(None, description="default: the middle of the analysed length")
 
 
@@ -325,7 +326,7 @@ class Dip(_Model):
     kind: Literal["dip"]
     start_m: Annotated[float, Field(ge=0)]
     length_m: PositiveFloat
-    depth_m: float
+    depth_m: IrregularityDepthM
 
 
 class Step(_Model):
@@ -335,7 +336,7 @@ class Step(_Model):
     kind: Literal["step"]
     start_m: Annotated[float, Field(ge=0)]
     ramp_m: PositiveFloat
-    depth_m: float
+    depth_m: IrregularityDepthM
 
 
 Irregularity = Annotated[
@@ -490,9 +491,17 @@ def check_consistency(scenario: Scenario) -> None:
                 raise InputError(
                     f"{where}.length_m", f"{item.length_m:g} m is shorter than two elements ({2 * dx:g} m)"
                 )
+            if isinstance(item, Dip) and dip_curvature_per_m(item) > 1.0 / scenario.contact.wheel_radius_m:
+                # the track model's Hertz spring follows the surface under the contact point, which a
+                # wheel of radius r does only where the surface is less curved than the wheel
+                raise InputError(f"{where}.depth_m", f"the dip's bottom curves by 2 pi^2 depth / length^2 = "
+                                 f"{dip_curvature_per_m(item):.3g} 1/m, more than the wheel "
+                                 f"(1 / contact.wheel_radius_m = {1.0 / scenario.contact.wheel_radius_m:.3g} "
+                                 f"1/m): the wheel would bridge it")
             if end > scenario.rail.analysed_length_m:
                 size = "length_m" if isinstance(item, Dip) else "ramp_m"
-                raise InputError(f"{where}.start_m", f"the {item.kind} ends at start_m + {size} = {end:g} m, "
+                culprit = size if getattr(item, size) > scenario.rail.analysed_length_m else "start_m"
+                raise InputError(f"{where}.{culprit}", f"the {item.kind} ends at start_m + {size} = {end:g} m, "
                                  f"beyond the analysed rail (rail.analysed_length_m = "
                                  f"{scenario.rail.analysed_length_m:g} m)")
         elif isinstance(item, Measured):
@@ -501,6 +510,12 @@ def check_consistency(scenario: Scenario) -> None:
                 raise InputError(f"{where}.file", f"no such file: {path}")
             if path.suffix.lower() not in (".csv", ".npy"):
                 raise InputError(f"{where}.file", f"expected a .csv or .npy file (got {path.name})")
+
+
+def dip_curvature_per_m(dip: Dip) -> float:
+    """The curvature of a dip's bottom [1/m]: depth (1 - cos(2 pi s / L)) / 2 has 2 pi^2 depth / L^2 there
+    (0 for a hump, which curves the other way)."""
+    return max(0.0, 2.0 * math.pi**2 * dip.depth_m / dip.length_m / dip.length_m)
 
 
 def scenario_from_dict(data: object, source: str = "", base_dir: Path | None = None,

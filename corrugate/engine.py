@@ -24,15 +24,46 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
+#: the address schemes of dask.distributed's communication backends
+SCHEDULER_SCHEMES = ("tcp", "tls", "ucx", "ws", "wss")
+
+
+def check_cluster_options(workers: Optional[int] = None, scheduler: Optional[str] = None) -> None:
+    """The options `dask_client` takes, checked before anything starts: --workers (1 to
+    MAX_WORKERS_PER_CORE per core, and the memory of that many processes) or --scheduler, an address
+    SCHEME://HOST:PORT. InputError naming the option."""
+    from urllib.parse import urlsplit
+
+    from .bounds import MAX_WORKERS_PER_CORE, WORKER_MEMORY_BYTES, require_count, require_memory
+
+    if scheduler is not None:
+        if workers is not None:
+            raise InputError("--workers", "give --workers or --scheduler, not both (the cluster has its own workers)")
+        form = f"expected SCHEME://HOST:PORT with SCHEME one of {', '.join(SCHEDULER_SCHEMES)}, " \
+               f"e.g. tcp://10.0.0.5:8786 (got {scheduler!r})"
+        try:
+            parts = urlsplit(scheduler.strip())
+            port = parts.port
+        except ValueError:
+            raise InputError("--scheduler", form) from None
+        if parts.scheme not in SCHEDULER_SCHEMES or not parts.hostname or port is None or port == 0 \
+                or parts.path not in ("", "/") or parts.query or parts.fragment:
+            raise InputError("--scheduler", form)
+        return
+    if workers is not None:
+        limit = MAX_WORKERS_PER_CORE * default_workers()
+        require_count("--workers", workers, limit, f"worker processes ({MAX_WORKERS_PER_CORE} per core of this machine)")
+        require_memory("--workers", workers * WORKER_MEMORY_BYTES, f"{workers} worker processes")
+
+
 @contextmanager
 def dask_client(workers: Optional[int] = None, scheduler: Optional[str] = None) -> Iterator[object]:
     """A dask.distributed Client: connected to `scheduler` if given, else to a new LocalCluster of
     `workers` processes (default: the number of cores) with one thread each."""
     from distributed import Client, LocalCluster
 
+    check_cluster_options(workers, scheduler)
     if scheduler is not None:
-        if workers is not None:
-            raise InputError("--workers", "give --workers or --scheduler, not both (the cluster has its own workers)")
         try:
             client = Client(scheduler, timeout="10s")
         except (OSError, TimeoutError, ValueError) as error:
@@ -41,8 +72,6 @@ def dask_client(workers: Optional[int] = None, scheduler: Optional[str] = None) 
             yield client
         return
     n = default_workers() if workers is None else workers
-    if n < 1:
-        raise InputError("--workers", f"must be at least 1 (got {n})")
     with LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
                       silence_logs=logging.ERROR) as cluster, \
             Client(cluster) as client:

@@ -108,13 +108,23 @@ def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     from .config import scenario_from_dict
     from .simulation import prepare
 
-    if not speeds_m_per_s:
-        raise InputError("--speeds", "no speed given")
-    if not wavelengths_m:
-        raise InputError("--wavelengths", "no wavelength given")
+    from .bounds import MAX_POINTS, PROBE_AMPLITUDE_RANGE_M, require_count
+
+    for option, values in (("--speeds", speeds_m_per_s), ("--wavelengths", wavelengths_m)):
+        if not values:
+            raise InputError(option, "no value given")
+        twice = sorted({v for v in values if values.count(v) > 1})
+        if twice:
+            raise InputError(option, f"{twice[0]:g} is given twice")
     for v in speeds_m_per_s:
         if not v > 0:
             raise InputError("--speeds", f"must be positive (got {v:g} m/s)")
+    require_count("--wavelengths", len(speeds_m_per_s) * (1 + 2 * len(wavelengths_m)), MAX_POINTS,
+                  f"passages (per speed a reference and two probes per wavelength: {len(speeds_m_per_s)} x "
+                  f"(1 + 2 x {len(wavelengths_m)}))")
+    low, high = PROBE_AMPLITUDE_RANGE_M
+    if not low <= probe_amplitude_m <= high:
+        raise InputError("--probe-amplitude", f"must be {low:g} to {high:g} m (got {probe_amplitude_m:g} m)")
     nx, dx = scenario.contact.elements_x, scenario.contact.element_length_m
     interior_m = (scenario.n_rail_cells - 2 * (nx - 1)) * dx
     for wavelength in wavelengths_m:
@@ -123,8 +133,6 @@ def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
                              f"interior of the analysed rail ({interior_m:g} m)")
     if not scenario.dynamics.solve_contact:
         raise InputError("dynamics.solve_contact", "is false: the scenario wears nothing, so it has no growth rate")
-    if not probe_amplitude_m > 0:
-        raise InputError("--probe-amplitude", f"must be positive (got {probe_amplitude_m:g} m)")
     base = scenario.canonical()
     width = probe_width_m(scenario)
     tasks = []
@@ -133,23 +141,29 @@ def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
         for wavelength in wavelengths_m:
             for amplitude in (probe_amplitude_m, 0.5 * probe_amplitude_m):
                 tasks.append(Task(v, wavelength, amplitude, probe_scenario(base, v, wavelength, amplitude, width)))
-    first_probe = tasks[1].scenario
-    try:
-        prepare(scenario_from_dict(first_probe, base_dir=scenario._base_dir))
-    except InputError as error:
-        raise InputError(f"scenario with probe: {error.field}", error.problem) from None
+    for v in speeds_m_per_s:  # what depends on the speed (its bound, the step rate) and on the probe
+        probe = next(t for t in tasks if t.speed_m_per_s == v and t.wavelength_m is not None)
+        try:
+            prepare(scenario_from_dict(probe.scenario, base_dir=scenario._base_dir))
+        except InputError as error:
+            raise InputError(f"--speeds {v:g} m/s, scenario with probe: {error.field}", error.problem) from None
     return tasks
 
 
 def run_task(scenario: dict, base_dir: str, wavelengths_m: list[float]) -> dict:
     """On a worker: one passage with the normal `corrugate.run` (into a temporary file); returns the
-    complex amplitudes of the centre-line wear and of the initial surface at each wavelength."""
+    complex amplitudes of the centre-line wear and of the initial surface at each wavelength, or
+    {"error": one line} if the passage failed (returned, not raised: Dask would log its traceback)."""
     from . import run
     from .config import scenario_from_dict
+    from .sweep import one_line
 
     with tempfile.TemporaryDirectory(prefix="corrugate-growth-") as folder:
-        results = run(scenario_from_dict(scenario, base_dir=Path(base_dir)), Path(folder) / "point.h5",
-                      command_line="corrugate growth (one probe passage)")
+        try:
+            results = run(scenario_from_dict(scenario, base_dir=Path(base_dir)), Path(folder) / "point.h5",
+                          command_line="corrugate growth (one probe passage)")
+        except Exception as error:  # noqa: BLE001 - reported by the client as one line
+            return {"error": one_line(error)}
         nx = int(results.attrs["elements_x"])
         wear, x = interior_line(results["wear_depth_m"][0], results.x_m, nx)
         profile, _ = interior_line(results.initial_surface_depth_m, results.x_m, nx)
@@ -201,6 +215,11 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
         if progress is not None:
             progress(count, len(tasks), count, len(tasks))
     results = [future.result() for future in futures]
+    for task, result in zip(tasks, results):
+        if "error" in result:
+            probe = "the reference passage" if task.wavelength_m is None else \
+                f"the probe of {task.wavelength_m:g} m, b0 = {task.probe_amplitude_m:g} m"
+            raise InputError(f"--speeds {task.speed_m_per_s:g} m/s", f"{probe}: {result['error']}")
     speeds = np.asarray(speeds_m_per_s, dtype=float)
     wavelengths = np.asarray(wavelengths_m, dtype=float)
     ratio = np.zeros((speeds.size, wavelengths.size), dtype=complex)
@@ -215,6 +234,9 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
         # the probe's own part of wear and profile: the scenario's rail may have that wavelength too
         h = (result["wear"][0] - ref["wear"][j]) / (result["profile"][0] - ref["profile"][j])
         (ratio if t.probe_amplitude_m == probe_amplitude_m else half)[i, j] = h
+    if not (np.all(np.isfinite(ratio)) and np.all(np.isfinite(half)) and np.all(half != 0.0)):
+        raise InputError("--probe-amplitude", f"{probe_amplitude_m:g} m leaves no measurable wear ratio "
+                                              "(H is not finite or zero): take a larger probe")
     return GrowthMap(speeds, wavelengths, ratio, half, probe_amplitude_m, probe_width_m(scenario))
 
 
@@ -269,14 +291,21 @@ def open_growth(path: str | Path):
 
 def parse_values(text: Optional[str], option: str) -> Optional[list[float]]:
     """`a,b,c` or `START:STOP:NUM` (NUM evenly spaced values, both ends included)."""
+    from .bounds import MAX_POINTS, require_count
+
     if text is None:
         return None
     try:
         if ":" in text:
             start, stop, num = text.split(":")
-            if int(num) < 1:
-                raise ValueError
-            return [float(v) for v in np.linspace(float(start), float(stop), int(num))]
-        return [float(part) for part in text.split(",") if part.strip()]
+            start, stop, num = float(start), float(stop), int(num)
+            values = [start, stop]
+        else:
+            values = [float(part) for part in text.split(",") if part.strip()]
+            num = len(values)
     except ValueError:
         raise InputError(option, f"expected a,b,c or START:STOP:NUM (got {text!r})") from None
+    if not all(math.isfinite(v) for v in values):
+        raise InputError(option, f"every value must be a finite number (got {text!r})")
+    require_count(option, num, MAX_POINTS, "values")
+    return [float(v) for v in np.linspace(start, stop, num)] if ":" in text else values

@@ -27,13 +27,15 @@ import csv
 import io
 import itertools
 import json
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, Field, ValidationError
 
 from .atomic import atomic_output
+from .bounds import INPUT_MODEL_CONFIG, MAX_POINTS, require_count
 from .errors import InputError, from_validation_error
 from .store import PER_PASSAGE_SCALARS, complete_passages, partial_path
 
@@ -44,10 +46,10 @@ DEFINITION = "sweep.json"
 class Span(BaseModel):
     """`num` evenly spaced values from `start` to `stop`, both included."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = INPUT_MODEL_CONFIG
     start: float
     stop: float
-    num: int = Field(ge=1)
+    num: int = Field(ge=1, le=MAX_POINTS)
 
     def values(self) -> list[float]:
         import numpy as np
@@ -56,9 +58,9 @@ class Span(BaseModel):
 
 
 class SweepFile(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = INPUT_MODEL_CONFIG
     base: Union[str, dict]
-    vary: dict[str, Union[Span, list[Any]]] = Field(min_length=1)
+    vary: dict[str, Any] = Field(min_length=1)   # each a list of values or a Span (`varied_values`)
     mode: Literal["product", "zip"] = "product"
 
 
@@ -130,7 +132,7 @@ def load_sweep(path: str | Path) -> Sweep:
     try:
         spec = SweepFile.model_validate(data)
     except ValidationError as error:
-        raise from_validation_error(error, str(path)) from None
+        raise from_validation_error(error, str(path), data) from None
     base_dir = path.resolve().parent
     if isinstance(spec.base, str):
         base_path = base_dir / spec.base
@@ -146,20 +148,33 @@ def load_sweep(path: str | Path) -> Sweep:
         base.setdefault("name", base_path.stem)
     else:
         base = spec.base
-    vary = {key: (value.values() if isinstance(value, Span) else list(value)) for key, value in spec.vary.items()}
-    for key, values in vary.items():
-        if not values:
-            raise InputError(f"vary.{key}", "no value given")
+    vary = {key: varied_values(key, value, str(path)) for key, value in spec.vary.items()}
+    lengths = {key: len(values) for key, values in vary.items()}
     if spec.mode == "zip":
-        lengths = {key: len(values) for key, values in vary.items()}
         if len(set(lengths.values())) > 1:
             raise InputError("vary", f"mode zip needs lists of one length (got {lengths})")
         combos = list(zip(*vary.values()))
     else:
+        require_count("vary", math.prod(lengths.values()), MAX_POINTS,
+                      f"points (the product of {' x '.join(map(str, lengths.values()))} values)")
         combos = list(itertools.product(*vary.values()))
     width = len(str(len(combos) - 1))
     points = [_point(f"p{i:0{width}d}", dict(zip(vary, combo)), base, base_dir) for i, combo in enumerate(combos)]
     return Sweep(mode=spec.mode, vary=vary, base_dir=base_dir, points=points)
+
+
+def varied_values(key: str, value: Any, source: str) -> list:
+    """The values of `vary.<key>`: a list of 1 to MAX_POINTS values or {start, stop, num}."""
+    if isinstance(value, dict):
+        try:
+            return Span.model_validate(value).values()
+        except ValidationError as error:
+            problem = from_validation_error(error, "", value)
+            raise InputError(f"{source}: vary.{key}.{problem.field}", problem.problem) from None
+    if not isinstance(value, list):
+        raise InputError(f"{source}: vary.{key}", f"expected a list of values or {{start, stop, num}} (got {value!r})")
+    require_count(f"{source}: vary.{key}", len(value), MAX_POINTS, "values")
+    return list(value)
 
 
 def _point(name: str, values: dict, base: dict, base_dir: Path) -> Point:

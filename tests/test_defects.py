@@ -45,6 +45,17 @@ def test_dip_and_step_follow_their_formulas_across_the_whole_width_and_add_up():
     ({"irregularities": [{"kind": "step", "start_m": 0.195, "ramp_m": 0.01, "depth_m": 1e-5}]},
      "irregularities.0.start_m"),
     ({"direction": "both"}, "direction"),
+    # issue 11: 10 mm either way at most (corrugate.bounds.MAX_IRREGULARITY_DEPTH_M); was exit 0 at 1e300 m
+    ({"irregularities": [{"kind": "dip", "start_m": 0.05, "length_m": 0.1, "depth_m": 0.0101}]},
+     "irregularities.0.depth_m"),
+    ({"irregularities": [{"kind": "step", "start_m": 0.05, "ramp_m": 0.01, "depth_m": -1e300}]},
+     "irregularities.0.depth_m"),
+    # a dip whose bottom curves more than the wheel (1 / 0.42 m): 2 pi^2 1.21e-3 / 0.1^2 = 2.388 > 2.381 1/m
+    ({"irregularities": [{"kind": "dip", "start_m": 0.05, "length_m": 0.1, "depth_m": 1.21e-3}]},
+     "irregularities.0.depth_m"),
+    # the end beyond the rail is the length's fault when the length alone is longer than the rail
+    ({"irregularities": [{"kind": "dip", "start_m": 0.0, "length_m": 1e300, "depth_m": 1e-5}]},
+     "irregularities.0.length_m"),
 ])
 def test_bad_defects_and_directions_exit_2_with_one_line_naming_the_field(tmp_path, data, field):
     import yaml
@@ -57,6 +68,16 @@ def test_bad_defects_and_directions_exit_2_with_one_line_naming_the_field(tmp_pa
     lines = result.output.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"error: {field}:"), result.output
     assert "Traceback" not in result.output and not list(tmp_path.glob("out.h5*")), "nothing written"
+
+
+def test_a_dip_just_less_curved_than_the_wheel_and_a_hump_of_any_curvature_are_valid():
+    """The bound of the dip above by hand: 2 pi^2 1.20e-3 / 0.1^2 = 2.369 < 1 / 0.42 = 2.381 1/m; a hump
+    (negative depth) curves the other way, so no wheel bridges it."""
+    from corrugate.config import scenario_from_dict
+
+    for depth in (1.20e-3, -5e-3):
+        scenario_from_dict({"rail": {"analysed_length_m": 0.2},
+                            "irregularities": [{"kind": "dip", "start_m": 0.05, "length_m": 0.1, "depth_m": depth}]})
 
 
 def test_direction_schedules():

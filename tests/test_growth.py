@@ -117,14 +117,60 @@ def test_growth_cli_json_and_file(tmp_path, client):
     (["--speeds", "-3"], "--speeds"),
     (["--wavelengths", "0.5"], "--wavelengths"),
     (["--wavelengths", "0.03", "--probe-amplitude", "0"], "--probe-amplitude"),
+    # issue 11: finite numbers, bounded counts, the probe's physical range, each value once
+    (["--wavelengths", "0.03,nan"], "--wavelengths"),
+    (["--wavelengths", "0.03:inf:3"], "--wavelengths"),
+    (["--wavelengths", "0.03:0.05:100000000000"], "--wavelengths"),   # would need 745 GiB before the check
+    (["--wavelengths", "0.03:0.05:5000", "--speeds", "20,21"], "--wavelengths"),  # 2 x 10001 passages
+    (["--wavelengths", "0.03,0.03"], "--wavelengths"),
+    (["--wavelengths", "0.03", "--speeds", "20,20"], "--speeds"),
+    (["--wavelengths", "0.03", "--speeds", "20,1e308"],   # every speed, not only the first
+     "--speeds 1e+308 m/s, scenario with probe: speed.constant_m_per_s"),
+    (["--wavelengths", "0.03", "--probe-amplitude", "1"], "--probe-amplitude"),
+    (["--wavelengths", "0.03", "--probe-amplitude", "1e-300"], "--probe-amplitude"),  # was 0 / 0, exit 0
+    (["--wavelengths", "0.03", "--scheduler", "localhost"], "--scheduler"),
+    (["--wavelengths", "0.03", "--scheduler", "tcp://localhost:99999"], "--scheduler"),
 ])
 def test_growth_bad_options_exit_2_with_one_line(tmp_path, args, field):
     scenario = tmp_path / "track.yaml"
     scenario.write_text("passages: 1\nrail: {analysed_length_m: 0.1, run_in_length_m: 0.1}\n")
-    result = runner.invoke(app, ["growth", str(scenario), *args, "--workers", "1", "--no-progress"])
+    out = tmp_path / "out" / "g.h5"
+    out.parent.mkdir()
+    workers = [] if "--scheduler" in args else ["--workers", "1"]
+    result = runner.invoke(app, ["growth", str(scenario), *args, *workers, "--no-progress", "-o", str(out)])
     assert result.exit_code == 2
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"error: {field}:"), lines
+    assert list(out.parent.iterdir()) == [], "nothing written"
+
+
+@pytest.mark.parametrize("workers", ["0", "100000"])
+def test_growth_workers_out_of_range_are_refused(tmp_path, workers):
+    """1 to 4 per core (corrugate.bounds.MAX_WORKERS_PER_CORE): 100000 processes would start for minutes."""
+    scenario = tmp_path / "track.yaml"
+    scenario.write_text("passages: 1\nrail: {analysed_length_m: 0.1, run_in_length_m: 0.1}\n")
+    result = runner.invoke(app, ["growth", str(scenario), "--wavelengths", "0.03", "--workers", workers])
+    lines = result.stderr.strip().splitlines()
+    assert result.exit_code == 2 and len(lines) == 1 and lines[0].startswith("error: --workers:"), lines
+
+
+def test_growth_output_is_not_replaced_without_overwrite(tmp_path, client):
+    """As `corrugate run`: an existing -o file stays as it was unless --overwrite (then replaced whole)."""
+    scenario = tmp_path / "rig.yaml"
+    scenario.write_text("passages: 1\nrail: {analysed_length_m: 0.1, run_in_length_m: 0.0}\n"
+                        "dynamics: {model: prescribed}\n")
+    out = tmp_path / "g.h5"
+    out.write_bytes(b"an earlier result")
+    args = ["growth", str(scenario), "--wavelengths", "0.02", "--scheduler", scheduler_address(client),
+            "--no-progress", "-o", str(out)]
+    refused = runner.invoke(app, args)
+    lines = refused.stderr.strip().splitlines()
+    assert refused.exit_code == 2 and len(lines) == 1 and "--overwrite" in lines[0], lines
+    assert out.read_bytes() == b"an earlier result"
+    replaced = runner.invoke(app, [*args, "--overwrite"])
+    assert replaced.exit_code == 0, replaced.stderr
+    assert open_growth(out)["wavelength_m"].values.tolist() == [0.02]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["g.h5", "rig.yaml"], "no temporary file left"
 
 
 def test_shipped_growth_scenario_and_sweep_validate():

@@ -127,9 +127,19 @@ def test_zip_sweep_equals_single_runs_and_resume_completes_a_partial_point(tmp_p
     ("  irregularities.2.wavelength_m: [0.1]\n", "point p0: vary.irregularities.2.wavelength_m"),
     ("  dynamics.overrides.no_such_parameter: [1.0]\n", "point p0 (dynamics.overrides.no_such_parameter=1.0): dynamics"),
     ("  wear.scale: {start: 1, stop: 2}\n", "vary.wear.scale"),
+    # issue 11: finite numbers, bounded counts (each checked before a value is made)
+    ("  wear.scale: {start: 1, stop: .inf, num: 2}\n", "bad.yaml: vary.wear.scale.stop: Input should be a finite"),
+    ("  wear.scale: {start: 1, stop: 2, num: 100000000000}\n", "bad.yaml: vary.wear.scale.num:"),
+    ("  wear.scale: {start: 1, stop: 2, num: 1000}\n  wear.density_kg_per_m3: {start: 7e3, stop: 8e3, num: 1000}\n",
+     "vary: must be 1 to 10000 points (the product of 1000 x 1000 values) (got 1000000)"),
+    ("  wear.scale: [" + ", ".join(["1.0"] * 10001) + "]\n", "bad.yaml: vary.wear.scale: must be 1 to 10000 values"),
+    ("  wear.scale: []\n", "bad.yaml: vary.wear.scale: must be 1 to 10000 values (got 0)"),
+    ("  wear.scale: 3\n", "bad.yaml: vary.wear.scale: expected a list of values or {start, stop, num}"),
+    ("  irregularities.0.depth_m: [1.0]\n", "irregularities.0.depth_m"),
 ])
 def test_a_bad_point_exits_2_naming_point_and_field_and_starts_nothing(tmp_path, vary, where):
-    sweep = write(tmp_path / "bad.yaml", BASE + "vary:\n" + vary)
+    sweep = write(tmp_path / "bad.yaml", BASE + "  irregularities: [{kind: dip, start_m: 0.01, length_m: 0.01, "
+                  "depth_m: 1.0e-6}]\nvary:\n" + vary)
     out = tmp_path / "out"
     out.mkdir()
     result = runner.invoke(app, ["sweep", str(sweep), "-o", str(out), "--workers", "1", "--no-progress"])
@@ -137,6 +147,27 @@ def test_a_bad_point_exits_2_naming_point_and_field_and_starts_nothing(tmp_path,
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and where in lines[0], lines
     assert list(out.iterdir()) == [], "nothing written"
+
+
+@pytest.mark.parametrize("options, where", [
+    (["--workers", "0"], "--workers: must be 1 to"),
+    (["--workers", "100000"], "--workers: must be 1 to"),
+    (["--workers", "1", "--scheduler", "tcp://localhost:8786"], "--workers: give --workers or --scheduler"),
+    (["--scheduler", "localhost:8786"], "--scheduler: expected SCHEME://HOST:PORT"),
+    (["--scheduler", "http://localhost:8786"], "--scheduler: expected SCHEME://HOST:PORT"),
+    (["--scheduler", "tcp://localhost"], "--scheduler: expected SCHEME://HOST:PORT"),
+    (["--scheduler", "tcp://localhost:99999"], "--scheduler: expected SCHEME://HOST:PORT"),
+    (["--scheduler", "tcp://:8786"], "--scheduler: expected SCHEME://HOST:PORT"),
+])
+def test_bad_cluster_options_are_refused_before_anything_starts(tmp_path, options, where):
+    """Refused at once (a bad address is not tried for 10 s, no LocalCluster starts), and the output
+    folder is not made."""
+    sweep = write(tmp_path / "ok.yaml", BASE + "vary:\n  wear.scale: [1.0]\n")
+    out = tmp_path / "out"
+    result = runner.invoke(app, ["sweep", str(sweep), "-o", str(out), *options, "--no-progress"])
+    lines = result.stderr.strip().splitlines()
+    assert result.exit_code == 2 and len(lines) == 1 and lines[0].startswith(f"error: {where}"), lines
+    assert not out.exists()
 
 
 def test_zip_lists_of_different_lengths_are_refused(tmp_path):
