@@ -1,4 +1,5 @@
-"""Property tests (hypothesis) over the scenario and contact-case schemas and the CLI options (issue 11):
+"""Property tests (hypothesis) over the scenario and contact-case schemas, sweep files and the CLI options
+(issue 11):
 any input either runs with finite results or exits 2 with one line and leaves no file.
 
 Each example starts from a small valid input and replaces one to three fields with values drawn from
@@ -232,3 +233,147 @@ def test_any_export_options_write_csv_or_are_refused_in_one_line(tiny_results, w
         assert len(lines) >= 2 and all(len(line.split(",")) == len(lines[0].split(",")) for line in lines)
     else:
         one_line_error(result)
+
+
+# --- sweep files and the sweep / growth options (issue 11 item 1) -------------------------------------
+
+from dask_cluster import client, scheduler_address  # noqa: E402,F401 - the session's cluster
+
+SWEEP_PATHS = ["wear.scale", "speed.constant_m_per_s", "passages", "irregularities.0.wavelength_m",
+               "irregularities.0.amplitude_m", "irregularities.1.depth_m", "irregularities.1.start_m",
+               "irregularities.1.length_m", "direction", "dynamics.prescribed_load.frequency_Hz", "no.such.path",
+               "irregularities.5.depth_m", ""]
+SWEEP_BASE = _with(SCENARIO, {"irregularities": [
+    {"kind": "periodic", "wavelength_m": 0.01, "amplitude_m": 1e-6},
+    {"kind": "dip", "start_m": 0.01, "length_m": 0.01, "depth_m": 1e-6}]})
+#: a varied value: scalars as above, or a few of them, or {start, stop, num} with any of the three wild
+VARIED = st.one_of(
+    st.lists(st.floats(0.5, 2.0), min_size=1, max_size=2),   # valid for most paths: some sweeps run
+    st.lists(st.one_of(WILD, st.sampled_from(["forward", "backward", "alternating"])), max_size=3),
+    st.fixed_dictionaries({"start": WILD, "stop": WILD, "num": st.one_of(WILD, st.integers(0, 3))}),
+    st.fixed_dictionaries({"start": st.floats(0.5, 2.0), "stop": st.floats(0.5, 2.0), "num": st.integers(1, 3)}),
+    WILD,
+)
+
+
+@budget(50)
+@given(vary=st.dictionaries(st.sampled_from(SWEEP_PATHS), VARIED, min_size=0, max_size=2),
+       mode=st.one_of(st.sampled_from(["product", "zip"]), st.sampled_from(["product", "zip"]), WILD))
+def test_any_sweep_file_runs_with_finite_results_or_is_refused_in_one_line(tmp_path_factory, client, vary, mode):
+    """Valid sweeps of at most 2 points run on the session's cluster (each point is 3 cm of the rig);
+    larger valid ones are only validated (`load_sweep`, what `corrugate sweep` does before anything)."""
+    from corrugate.errors import InputError
+    from corrugate.sweep import load_sweep
+
+    folder = tmp_path_factory.mktemp("sweep")
+    sweep = folder / "s.yaml"
+    _write(sweep, {"base": SWEEP_BASE, "vary": vary, "mode": mode})
+    out = folder / "out"
+    try:
+        points = load_sweep(sweep).points
+    except InputError:
+        points = None
+    if points is not None and len(points) > 2:
+        event("valid, too many points to run here")
+        return
+    ran = runner.invoke(app, ["sweep", str(sweep), "-o", str(out), "--scheduler", scheduler_address(client),
+                              "--no-progress"])
+    if points is None:
+        one_line_error(ran)
+        event("refused")
+        assert not out.exists(), "nothing written"
+        return
+    if ran.exit_code == 1:  # a point failed at run time: recorded in one line, the others went on
+        event("a point stopped by a run-time guard")
+        failed = [line for line in ran.stderr.strip().splitlines() if line.startswith("point ")]
+        assert failed and all("Traceback" not in line for line in failed)
+    else:
+        assert ran.exit_code == 0, ran.stderr
+        event("ran")
+    for point in points:
+        path = out / f"{point.name}.h5"
+        if path.exists():
+            _finite_results(path)
+
+
+GROWTH_VALUES = st.one_of(OPTION_TEXT, st.sampled_from(["0.02", "0.015,0.02", "0.01:0.02:2", "0.02:0.02:1",
+                                                         "20", "20,25", "20:25:2", "1e-9", "5e-7", "0.02,0.02"]))
+
+
+@budget(40)
+@given(options=st.dictionaries(st.sampled_from(["--wavelengths", "--speeds", "--probe-amplitude"]), GROWTH_VALUES,
+                               max_size=3))
+def test_any_growth_options_give_finite_rates_or_are_refused_in_one_line(tmp_path_factory, client, options):
+    """On 10 cm of the rig; maps of at most 5 passages run on the session's cluster, larger valid ones
+    are only validated (`plan_tasks`, what `corrugate growth` does before anything)."""
+    from corrugate.config import load_scenario
+    from corrugate.errors import InputError
+    from corrugate.growth import DEFAULT_PROBE_AMPLITUDE_M, parse_values, plan_tasks
+
+    options = {"--wavelengths": "0.02", **options}
+    folder = tmp_path_factory.mktemp("growth")
+    scenario = folder / "s.yaml"
+    _write(scenario, _with(SCENARIO, {"rail.analysed_length_m": 0.1, "irregularities": []}))
+    out = folder / "out"
+    out.mkdir()
+    try:
+        model = load_scenario(scenario)
+        amplitude = float(options.get("--probe-amplitude", DEFAULT_PROBE_AMPLITUDE_M))
+        tasks = plan_tasks(model, parse_values(options.get("--speeds", "22.222"), "--speeds"),
+                           parse_values(options["--wavelengths"], "--wavelengths"), amplitude)
+    except (InputError, ValueError):
+        tasks = None
+    if tasks is not None and len(tasks) > 5:
+        event("valid, too many passages to run here")
+        return
+    args = [part for item in options.items() for part in item]
+    ran = runner.invoke(app, ["growth", str(scenario), *args, "--scheduler", scheduler_address(client), "--json",
+                              "-o", str(out / "g.h5"), "--no-progress"])
+    if ran.exit_code == 2 and "Usage:" in ran.stderr:
+        event("refused by typer (not a number)")
+        assert list(out.iterdir()) == []
+        return
+    if ran.exit_code != 0:
+        one_line_error(ran)
+        event("refused")
+        assert list(out.iterdir()) == [], "nothing written"
+        return
+    event("ran")
+    data = json.loads(ran.stdout)
+    for key in ("relative_growth_per_passage", "drift_m_per_passage", "linearity_relative_change"):
+        assert np.all(np.isfinite(data[key])), key
+    assert sorted(p.name for p in out.iterdir()) == ["g.h5"]
+
+
+@budget(40)
+@given(workers=st.one_of(st.none(), OPTION_TEXT), scheduler=st.one_of(
+    st.none(), OPTION_TEXT, st.sampled_from(["tcp://localhost", "tcp://:1", "tcp://h:0", "tcp://h:65536", "h:8786",
+                                             "http://h:8786", "tcp://h:8786/x", "tcp://[::1", "ucx://h:x"])))
+def test_any_cluster_options_are_refused_in_one_line_before_anything_starts(tmp_path_factory, workers, scheduler):
+    """Only the refusals are run here (a valid --workers would start a cluster, a valid address is tried
+    for 10 s); `check_cluster_options` says which are valid, and the command agrees."""
+    from corrugate.engine import check_cluster_options
+    from corrugate.errors import InputError
+
+    try:
+        number = None if workers is None else int(workers)
+    except ValueError:
+        number = "not a number"
+    if number != "not a number":
+        try:
+            check_cluster_options(number, scheduler)
+            event("valid, not started here")
+            return
+        except InputError:
+            pass
+    folder = tmp_path_factory.mktemp("cluster")
+    sweep = folder / "s.yaml"
+    _write(sweep, {"base": SWEEP_BASE, "vary": {"wear.scale": [1.0]}})
+    args = ([] if workers is None else ["--workers", workers]) + ([] if scheduler is None else ["--scheduler", scheduler])
+    ran = runner.invoke(app, ["sweep", str(sweep), "-o", str(folder / "out"), *args, "--no-progress"])
+    if ran.exit_code == 2 and "Usage:" in ran.stderr:
+        event("refused by typer (not a number)")
+    else:
+        one_line_error(ran)
+        event("refused")
+    assert not (folder / "out").exists()
