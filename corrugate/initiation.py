@@ -36,6 +36,8 @@ DEFAULT_BIN_M = 0.05
 #: the undulation's wavelengths [m]: longer ones are the local trend, shorter ones the copy of a cell-scale
 #: roughness (the paper's corrugation is 80-280 mm; band_weight tapers one octave beyond each end)
 BAND_M = (0.04, 0.4)
+#: the bins along the rail of `undulation_map` [m]
+MAP_BIN_M = 0.02
 ZERO_PADDING = 8
 
 
@@ -178,7 +180,7 @@ def band_passed(line: np.ndarray, dx: float, shortest_m: float, longest_m: float
     return np.fft.irfft(np.fft.rfft(both) * band_weight(wavelength, shortest_m, longest_m), both.size)[:u.size]
 
 
-def undulation_map(results, bin_m: float = 0.02, shortest_m: float = BAND_M[0], longest_m: float = BAND_M[1],
+def undulation_map(results, bin_m: float = MAP_BIN_M, shortest_m: float = BAND_M[0], longest_m: float = BAND_M[1],
                    line=None):
     """(bin centres x [m], RMS [m] of shape (passages, bins)): the accumulated wear's undulation
     (`band_passed`) as RMS in bins along the interior after each passage, on each side region of the

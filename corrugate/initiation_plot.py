@@ -14,17 +14,18 @@ from __future__ import annotations
 import numpy as np
 
 from .analysis import interior_slice
-from .initiation import (BAND_M, accumulated_wear_line, band_passed, natural_frequencies, rolling_directions,
+from .initiation import (BAND_M, MAP_BIN_M, accumulated_wear_line, band_passed, natural_frequencies, rolling_directions,
                          side_regions, undulation_map, undulation_spectrum)
 
 
-def draw_map(ax, centres_m, rms_m, label: str = "undulation RMS [nm] (40-400 mm, 20 mm bins)"):
-    """RMS [m] of shape (passages, bins) at bin centres [m] as a distance x passage map, log colours
-    over three decades."""
+def draw_map(ax, centres_m, rms_m, label: str = "undulation RMS [nm] (40-400 mm, 20 mm bins)",
+             bin_m: float = MAP_BIN_M):
+    """RMS [m] of shape (passages, bins) at the centres [m] of bins `bin_m` long as a distance x
+    passage map, log colours over three decades (one bin too: an interior shorter than a bin)."""
     from matplotlib.colors import LogNorm
 
     c = np.asarray(centres_m)
-    x_edges = np.r_[1.5 * c[0] - 0.5 * c[1], 0.5 * (c[1:] + c[:-1]), 1.5 * c[-1] - 0.5 * c[-2]]
+    x_edges = np.r_[c - 0.5 * bin_m, c[-1] + 0.5 * bin_m]
     k_edges = np.arange(rms_m.shape[0] + 1) + 0.5
     positive = rms_m[np.isfinite(rms_m) & (rms_m > 0)]
     top = positive.max() if positive.size else 1e-12

@@ -110,3 +110,28 @@ def test_backward_traffic_mirrors_the_forward_undulation_to_lower_x(runs):
     assert passage["downstream"] == "-x"
     np.testing.assert_allclose(down["rms_by_distance_m"], _downstream(forward)[1]["rms_by_distance_m"], rtol=1e-6)
     assert passage["+x"]["rms_m"] < 1e-2 * down["rms_m"], "upstream (+x for a backward passage): none from the dip"
+
+
+def test_the_initiation_figure_of_a_rail_whose_interior_is_one_bin_draws_that_bin(tmp_path):
+    """5 cm of the rig, alternating: an interior of 17.6 mm is one 20 mm bin of the map (was an
+    IndexError traceback). The drawn cells are the map's own values (to float32 rounding of the mesh)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from corrugate.initiation import MAP_BIN_M, undulation_map
+    from corrugate.initiation_plot import plot_initiation
+
+    scenario = scenario_from_dict({"passages": 2, "direction": "alternating", "dynamics": {"model": "prescribed"},
+                                   "rail": {"analysed_length_m": 0.05, "run_in_length_m": 0.0}})
+    results = corrugate.run(scenario, tmp_path / "short.h5")
+    centres, rms = undulation_map(results)
+    assert centres.size == 1 and np.all(np.isfinite(rms)) and np.all(rms > 0)
+    fig, axes = plt.subplots(2, 1)
+    plot_initiation(axes, results)
+    mesh = axes[0].collections[0]
+    assert np.allclose(np.asarray(mesh.get_array()).ravel(), 1e9 * rms.ravel(), rtol=1e-6)
+    left, right = axes[0].get_xlim()
+    assert right - left == pytest.approx(1e3 * MAP_BIN_M, rel=1e-9)  # one bin wide, centred on it
+    plt.close(fig)
