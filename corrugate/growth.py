@@ -15,6 +15,8 @@ of wavelengths), giving complex amplitudes Z and W. With H = W / Z the surface a
     relative growth per passage  g = |1 + H| - 1          (negative: the corrugation levels out)
     drift per passage            d = -arg(1 + H) / k       (+: in the rolling direction)
 
+(for `direction: backward` the sign of d is turned, since H is taken on the rail's own x; an
+alternating scenario is refused: its growth is the mean of the forward and the backward map)
 with d the shift of the analysis module's drift (after(x) ~ before(x - d)). Subtracting the
 reference removes the constant wear, the end effects and whatever the scenario's own rail wears at
 that wavelength, so H is the linearisation of one passage about the scenario's rail.
@@ -133,6 +135,9 @@ def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
                              f"interior of the analysed rail ({interior_m:g} m)")
     if not scenario.dynamics.solve_contact:
         raise InputError("dynamics.solve_contact", "is false: the scenario wears nothing, so it has no growth rate")
+    if scenario.direction == "alternating":
+        raise InputError("direction", "alternating: a growth map is one passage's, in one direction (forward or "
+                                      "backward); alternating traffic grows as the mean of the two maps")
     base = scenario.canonical()
     width = probe_width_m(scenario)
     tasks = []
@@ -179,6 +184,7 @@ class GrowthMap:
     ratio_half_probe: np.ndarray      # H with b0 / 2
     probe_amplitude_m: float
     probe_width_m: float
+    rolling_sign: int = 1             # +1: the passages roll in +x, -1 (direction: backward) in -x
 
     @property
     def relative_growth_per_passage(self) -> np.ndarray:
@@ -186,7 +192,8 @@ class GrowthMap:
 
     @property
     def drift_m_per_passage(self) -> np.ndarray:
-        return -np.angle(1.0 + self.ratio) * self.wavelength_m[None, :] / (2.0 * math.pi)
+        """The drift in the rolling direction (H is taken on the rail's own x)."""
+        return -self.rolling_sign * np.angle(1.0 + self.ratio) * self.wavelength_m[None, :] / (2.0 * math.pi)
 
     @property
     def linearity_relative_change(self) -> np.ndarray:
@@ -205,6 +212,7 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
                probe_amplitude_m: float = DEFAULT_PROBE_AMPLITUDE_M, progress=None) -> GrowthMap:
     """Run every passage of the map on the Dask `client` and form H per (speed, wavelength).
     `progress(done, total, done, total)` after each passage (corrugate.progress.points_progress)."""
+    from .direction import passage_directions
     from .engine import as_they_finish
 
     tasks = plan_tasks(scenario, speeds_m_per_s, wavelengths_m, probe_amplitude_m)
@@ -237,7 +245,8 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     if not (np.all(np.isfinite(ratio)) and np.all(np.isfinite(half)) and np.all(half != 0.0)):
         raise InputError("--probe-amplitude", f"{probe_amplitude_m:g} m leaves no measurable wear ratio "
                                               "(H is not finite or zero): take a larger probe")
-    return GrowthMap(speeds, wavelengths, ratio, half, probe_amplitude_m, probe_width_m(scenario))
+    sign = passage_directions(scenario.direction, 1)[0]
+    return GrowthMap(speeds, wavelengths, ratio, half, probe_amplitude_m, probe_width_m(scenario), sign)
 
 
 def write_growth(path: str | Path, growth: GrowthMap, scenario, command_line: str = "") -> Path:
@@ -268,6 +277,7 @@ def write_growth(path: str | Path, growth: GrowthMap, scenario, command_line: st
         attrs={"format": "corrugate-growth-1", "corrugate_version": __version__,
                "scenario_yaml": scenario.to_yaml(), "probe_amplitude_m": growth.probe_amplitude_m,
                "probe_width_m": growth.probe_width_m, "linearity_tolerance": LINEARITY_TOLERANCE,
+               "rolling_direction": growth.rolling_sign,
                "wear_scale": float(scenario.wear.scale), "command_line": command_line,
                "natural_frequencies_Hz": json.dumps(frequencies)},
     )

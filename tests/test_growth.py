@@ -215,3 +215,28 @@ def test_component_rates_of_a_run_recover_a_steady_growth_and_drift():
     for first, last in ((1, 1), (1, 3), (4, 6)):
         rate, drift = component_rates(run, wavelength, first, last)
         assert rate == pytest.approx(g, rel=1e-9) and drift == pytest.approx(d, rel=1e-9), (first, last)
+
+
+def test_backward_passages_drift_in_their_own_rolling_direction_and_alternating_is_refused(tmp_path, client):
+    """On the rig (a load that does not depend on x) with a probe that fits the rail a whole number of
+    times (0.1 m = 5 x 20 mm), the turned rail of a backward passage is the forward one: the same growth
+    and, in the rolling direction, the same drift, i.e. the opposite drift in x (to round-off, 1e-9);
+    it was reported in +x, the opposite of the documented sign."""
+    rates = {}
+    for direction in ("forward", "backward", "alternating"):
+        scenario = tmp_path / f"{direction}.yaml"
+        scenario.write_text(f"passages: 1\ndirection: {direction}\ndynamics: {{model: prescribed}}\n"
+                            "rail: {analysed_length_m: 0.1, run_in_length_m: 0.0}\n")
+        result = runner.invoke(app, ["growth", str(scenario), "--wavelengths", "0.02", "--json", "--no-progress",
+                                     "--scheduler", scheduler_address(client)])
+        if direction == "alternating":
+            lines = result.stderr.strip().splitlines()
+            assert result.exit_code == 2 and len(lines) == 1 and lines[0].startswith("error: direction:"), lines
+            continue
+        assert result.exit_code == 0, result.stderr
+        rates[direction] = json.loads(result.stdout)
+    forward, backward = rates["forward"], rates["backward"]
+    assert forward["drift_m_per_passage"][0][0] != 0.0
+    assert backward["relative_growth_per_passage"][0][0] == pytest.approx(
+        forward["relative_growth_per_passage"][0][0], rel=1e-9)
+    assert backward["drift_m_per_passage"][0][0] == pytest.approx(forward["drift_m_per_passage"][0][0], rel=1e-9)
