@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .passage import centre_line
+from .passage import centre_line, interior_slice
 
 
 def elements_x(results) -> int:
@@ -33,11 +33,13 @@ def elements_x(results) -> int:
     return int(results.attrs.get("elements_x", Contact.model_fields["elements_x"].default))
 
 
-def interior_slice(n_rail: int, nx: int) -> slice:
-    """Cells passed by all nx elements of the contact grid."""
-    if n_rail - nx < nx - 1:
-        return slice(0, n_rail)
-    return slice(nx - 1, n_rail - nx + 1)
+def interior_extent_m(x_m: np.ndarray, nx: int) -> tuple[float, float]:
+    """The stretch [m] of the analysed rail the interior cells cover (from the first one's start to the
+    last one's end, `interior_slice`): where positions such as x_P count as in the interior."""
+    x = np.asarray(x_m, dtype=float)
+    sl = interior_slice(x.size, nx)
+    half = 0.5 * (x[1] - x[0])
+    return float(x[sl.start] - half), float(x[sl.stop - 1] + half)
 
 
 def peak_to_trough_m(surface: np.ndarray, nx: int) -> float:
@@ -182,16 +184,15 @@ def profile_wavelength_band_m(line: np.ndarray, dx: float, share: float = 0.5) -
 def sleeper_span_profile(results, x_m: np.ndarray, values: np.ndarray, bins: int = 24
                          ) -> tuple[np.ndarray, np.ndarray]:
     """`values` at positions `x_m` on the analysed rail averaged by position within the sleeper span
-    (cells of the end effect excluded: x within nx elements of either end): returns the bin centres as
+    (outside the interior excluded, `interior_extent_m`): returns the bin centres as
     fractions of the span (0 = above a sleeper, rolling direction +x) and the mean in each bin."""
     params = file_dynamics_parameters(results)
     if params is None:
         raise ValueError("the file has no track model")
-    nx = elements_x(results)
-    dx = float(results.x_m[1] - results.x_m[0])
     x = np.asarray(x_m, dtype=float)
     v = np.asarray(values, dtype=float)
-    keep = (x >= nx * dx) & (x <= results.x_m[-1] - nx * dx)
+    lo, hi = interior_extent_m(results.x_m, elements_x(results))
+    keep = (x >= lo) & (x <= hi)
     frac = ((x[keep] - sleeper_positions_m(results)[0]) / params.sleeper_pitch_m) % 1.0
     which = np.minimum((frac * bins).astype(int), bins - 1)
     mean = np.array([v[keep][which == b].mean() if np.any(which == b) else np.nan for b in range(bins)])

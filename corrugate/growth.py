@@ -127,8 +127,11 @@ def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     low, high = PROBE_AMPLITUDE_RANGE_M
     if not low <= probe_amplitude_m <= high:
         raise InputError("--probe-amplitude", f"must be {low:g} to {high:g} m (got {probe_amplitude_m:g} m)")
+    from .passage import interior_slice
+
     nx, dx = scenario.contact.elements_x, scenario.contact.element_length_m
-    interior_m = (scenario.n_rail_cells - 2 * (nx - 1)) * dx
+    cells = interior_slice(scenario.n_rail_cells, nx)
+    interior_m = (cells.stop - cells.start) * dx
     for wavelength in wavelengths_m:
         if not 2 * dx <= wavelength <= interior_m:
             raise InputError("--wavelengths", f"{wavelength:g} m is outside two elements ({2 * dx:g} m) to the "

@@ -28,7 +28,7 @@ import functools
 
 import numpy as np
 
-from .analysis import file_dynamics_parameters, interior_slice, scenario_of
+from .analysis import file_dynamics_parameters, interior_extent_m, interior_slice, scenario_of
 from .defects import defects
 from .passage import centre_line
 
@@ -65,15 +65,15 @@ def side_regions(results) -> list[dict]:
     nx = int(results.attrs.get("elements_x", 21))
     x = results.x_m
     dx = float(x[1] - x[0])
-    interior = interior_slice(x.size, nx)
+    first, last = interior_extent_m(x, nx)
     found = sorted(defects(scenario_of(results).get("irregularities", []), x.size * dx),
                    key=lambda d: d["start_m"])
     reach = nx * dx
     edges = [(d["start_m"] - reach, d["end_m"] + reach) for d in found]
     out = []
     for i, d in enumerate(found):
-        lo_end = edges[i - 1][1] if i > 0 else x[interior.start] - 0.5 * dx
-        hi_end = edges[i + 1][0] if i + 1 < len(found) else x[interior.stop - 1] + 0.5 * dx
+        lo_end = edges[i - 1][1] if i > 0 else first
+        hi_end = edges[i + 1][0] if i + 1 < len(found) else last
         plus = np.flatnonzero((x >= edges[i][1]) & (x <= hi_end))
         minus = np.flatnonzero((x <= edges[i][0]) & (x >= lo_end))
         out.append({**d, "+x": plus if plus.size >= 4 else None, "-x": minus if minus.size >= 4 else None})

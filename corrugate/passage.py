@@ -99,6 +99,14 @@ def contact_positions(n_rail: int, nx: int, dx: float) -> np.ndarray:
     return (np.arange(contact_steps(n_rail, nx)) + nx / 2.0) * dx
 
 
+def interior_slice(n_rail: int, nx: int) -> slice:
+    """The interior: the cells passed by all nx elements of the contact grid, nx - 1 .. n_rail - nx (the
+    first and last nx - 1 cells wear less, the end effect); the whole rail if it is shorter than that."""
+    if n_rail - nx < nx - 1:
+        return slice(0, n_rail)
+    return slice(nx - 1, n_rail - nx + 1)
+
+
 def dynamics_depth(surface: np.ndarray, nx: int, run_in_steps: int, ends: str = "unworn") -> np.ndarray:
     """The rail-surface depth under the wheel at every dynamics step (run-in then the contact steps).
 
@@ -111,8 +119,8 @@ def dynamics_depth(surface: np.ndarray, nx: int, run_in_steps: int, ends: str = 
     line = centre_line(surface)
     n_rail = line.size
     if ENDS_OLD_NAMES.get(ends, ends) == "continued":
-        sl = slice(nx - 1, n_rail - nx + 1)
-        if sl.stop - sl.start >= 1:
+        sl = interior_slice(n_rail, nx)
+        if sl.stop - sl.start < n_rail:
             line = line.copy()
             line[:sl.start] = line[sl.start]
             line[sl.stop:] = line[sl.stop - 1]

@@ -21,8 +21,8 @@ import numpy as np
 
 from .analysis import (amplitude_near, band_amplitude, dominant_wavelength_in_band_m, dominant_wavelength_m, drift_m,
                        drift_series_m, elements_x, file_dynamics_parameters, scenario_of, wavelength_band_rms,
-                       interior_slice, maximum_depth_line, peak_to_trough_m, profile_wavelength_band_m,
-                       sleeper_span_profile, undulation)
+                       interior_extent_m, interior_slice, maximum_depth_line, peak_to_trough_m,
+                       profile_wavelength_band_m, sleeper_span_profile, undulation)
 from .dynamics import natural_frequencies_Hz, spectrum_peaks
 from .atomic import atomic_output
 from .passage import centre_line
@@ -89,7 +89,8 @@ def periodic(r) -> dict:
     # with Delta P(x) ~ depth(x - d); d > 0: the load peaks after the deepest point, where the wheel climbs
     x_p = r["contact_position_m"][0]
     depth_at_p = np.interp(x_p, r.x_m, centre_line(r.initial_surface_depth_m))
-    keep = (x_p >= nx * dx) & (x_p <= r.x_m[-1] - nx * dx)
+    lo, hi = interior_extent_m(r.x_m, nx)
+    keep = (x_p >= lo) & (x_p <= hi)
     lag = drift_m(depth_at_p[keep], (r["load_N"][0] - r["static_load_N"][0])[keep], dx, 0.5 * wavelength)
     out = {
         "wavelength_mm": 1e3 * wavelength, "passing_frequency_Hz": passing,
