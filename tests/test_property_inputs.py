@@ -40,12 +40,13 @@ WILD = st.one_of(
     st.none(),
 )
 
-# a small valid scenario: 3 cm of rail, the rig's prescribed load, a periodic irregularity
+# a small valid scenario: 3 cm of rail, the rig's prescribed load, a periodic irregularity and a step
 SCENARIO = {
     "passages": 1,
     "rail": {"analysed_length_m": 0.03, "run_in_length_m": 0.0},
     "dynamics": {"model": "prescribed"},
-    "irregularities": [{"kind": "periodic", "wavelength_m": 0.01, "amplitude_m": 1e-6}],
+    "irregularities": [{"kind": "periodic", "wavelength_m": 0.01, "amplitude_m": 1e-6},
+                       {"kind": "step", "start_m": 0.01, "ramp_m": 0.005, "depth_m": 1e-6}],
 }
 SCENARIO_FIELDS = [
     "passages", "speed.constant_m_per_s", "rail.wheel", "rail.analysed_length_m", "rail.run_in_length_m",
@@ -57,6 +58,7 @@ SCENARIO_FIELDS = [
     "dynamics.prescribed_load.frequency_Hz", "dynamics.lateral_creepage_oscillation.frequency_Hz",
     "dynamics.lateral_creepage_oscillation.amplitude_ratio", "irregularities.0.wavelength_m",
     "irregularities.0.width_m", "irregularities.0.amplitude_m", "irregularities.0.start_m",
+    "irregularities.1.start_m", "irregularities.1.ramp_m", "irregularities.1.depth_m", "direction",
 ]
 
 CASE = {"grid": {"nx": 11, "ny": 11, "dx_mm": 1.6, "dy_mm": 1.6}, "normal_force_N": 1.0e5,
