@@ -12,7 +12,8 @@ Conventions
   before(x - d), found from the peak of their cross-correlation (the Pearson coefficient over the
   overlap at each lag, so that a profile compared with itself gives exactly 0) with a parabolic
   sub-cell refinement and |d| limited to max_lag_m (half a wavelength for a periodic profile, which
-  is otherwise ambiguous). d > 0: the profile moved in the rolling direction (+x).
+  is otherwise ambiguous). d > 0: the profile moved in +x (the rolling direction of forward passages;
+  backward ones roll in -x, so their corrugation drifts to d < 0, and `corrugate info` says "+x").
 - Dominant wavelength: of the strongest Fourier component of the interior centre line; `corrugate info`
   reports the drift from the initial profile with max_lag_m = half of the initial dominant wavelength.
 - Spectra and their peaks: corrugate.dynamics.spectrum (one convention for the whole project).

@@ -79,7 +79,7 @@ def format_info(summary: dict) -> str:
         f"({g['analysed_length_m']:.4g} m), {summary['steps_per_passage']} contact steps per passage",
         "",
         f"{'k':>4} {'dir':>3} {'speed m/s':>10} {'p-t depth µm':>13} {'mean wear nm':>13} {'work J':>10} "
-        f"{'dP max/min kN':>16} {'drift mm':>9}  spectral peaks Hz",
+        f"{'dP max/min kN':>16} {'drift +x mm':>11}  spectral peaks Hz",
     ]
     for p in summary["passages"]:
         peaks = ", ".join(f"{f:.1f}" for f in p["spectrum_peaks_Hz"][:3])
@@ -88,7 +88,7 @@ def format_info(summary: dict) -> str:
             f"{p['passage']:>4} {DIRECTION_NAMES[p['rolling_direction']]:>3} {p['speed_m_per_s']:>10.3f} "
             f"{1e6 * p['peak_to_trough_m']:>13.5g} "
             f"{1e9 * p['mean_wear_m']:>13.4f} {p['frictional_work_J']:>10.3f} "
-            f"{1e-3 * p['delta_load_max_N']:>7.2f}/{1e-3 * p['delta_load_min_N']:<8.2f} {drift:>9}  {peaks}"
+            f"{1e-3 * p['delta_load_max_N']:>7.2f}/{1e-3 * p['delta_load_min_N']:<8.2f} {drift:>11}  {peaks}"
         )
     return "\n".join(lines + format_initiation(summary["initiation"]))
 

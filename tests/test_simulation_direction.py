@@ -88,3 +88,29 @@ def test_drift_of_an_initial_periodic_corrugation_is_forward_and_grows(tmp_path)
         assert d == pytest.approx(p, rel=0.03)
     assert 15e-6 < drifts[2] < 35e-6
     assert r["peak_to_trough_m"][2] < r["peak_to_trough_m"][0] < 2.0e-6, "Fig. 9: the depth decreases"
+
+
+def test_a_backward_passage_drifts_the_corrugation_to_lower_x_and_info_says_drift_in_plus_x(tmp_path):
+    """The case above, one passage backward: the corrugation moves in the wheel's rolling direction, -x
+    (measured -8.32 um; forward +9.1 um, the sleepers lie otherwise under the turned rail); bounds a
+    factor 2 either way of the forward drift's size. `corrugate info` labels the drift column +x, since
+    an alternating run has no one rolling direction."""
+    from typer.testing import CliRunner
+
+    from corrugate.cli import app
+
+    wavelength = 0.120
+    r = _run(tmp_path, "backward", {
+        "passages": 1, "direction": "backward",
+        "rail": {"analysed_length_m": 0.3, "run_in_length_m": 0.3},
+        "wear": {"scale": 1000.0},
+        "dynamics": {"parameter_set": "jin2005_fig5"},
+        "irregularities": [{"kind": "periodic", "wavelength_m": wavelength}],
+    })
+    drift = surface_drift_m(r.initial_surface_depth_m, r["surface_depth_m"][0], 21, 0.8e-3, wavelength / 2)
+    print(f"backward drift after one passage: {1e6 * drift:+.2f} um")
+    assert -18e-6 < drift < -4.5e-6
+    shown = CliRunner().invoke(app, ["info", str(tmp_path / "backward.h5")])
+    assert shown.exit_code == 0 and "drift +x mm" in shown.stdout
+    row = next(line for line in shown.stdout.splitlines() if line.split()[:2] == ["1", "-x"])
+    assert f"{1e3 * drift:+.2e}" in row
