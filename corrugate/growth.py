@@ -15,6 +15,8 @@ of wavelengths), giving complex amplitudes Z and W. With H = W / Z the surface a
     relative growth per passage  g = |1 + H| - 1          (negative: the corrugation levels out)
     drift per passage            d = -arg(1 + H) / k       (+: in the rolling direction)
 
+(for `direction: backward` the sign of d is turned, since H is taken on the rail's own x; an
+alternating scenario is refused: its growth is the mean of the forward and the backward map)
 with d the shift of the analysis module's drift (after(x) ~ before(x - d)). Subtracting the
 reference removes the constant wear, the end effects and whatever the scenario's own rail wears at
 that wavelength, so H is the linearisation of one passage about the scenario's rail.
@@ -108,23 +110,37 @@ def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     from .config import scenario_from_dict
     from .simulation import prepare
 
-    if not speeds_m_per_s:
-        raise InputError("--speeds", "no speed given")
-    if not wavelengths_m:
-        raise InputError("--wavelengths", "no wavelength given")
+    from .bounds import MAX_POINTS, PROBE_AMPLITUDE_RANGE_M, require_count
+
+    for option, values in (("--speeds", speeds_m_per_s), ("--wavelengths", wavelengths_m)):
+        if not values:
+            raise InputError(option, "no value given")
+        twice = sorted({v for v in values if values.count(v) > 1})
+        if twice:
+            raise InputError(option, f"{twice[0]:g} is given twice")
     for v in speeds_m_per_s:
         if not v > 0:
             raise InputError("--speeds", f"must be positive (got {v:g} m/s)")
+    require_count("--wavelengths", len(speeds_m_per_s) * (1 + 2 * len(wavelengths_m)), MAX_POINTS,
+                  f"passages (per speed a reference and two probes per wavelength: {len(speeds_m_per_s)} x "
+                  f"(1 + 2 x {len(wavelengths_m)}))")
+    low, high = PROBE_AMPLITUDE_RANGE_M
+    if not low <= probe_amplitude_m <= high:
+        raise InputError("--probe-amplitude", f"must be {low:g} to {high:g} m (got {probe_amplitude_m:g} m)")
+    from .passage import interior_slice
+
     nx, dx = scenario.contact.elements_x, scenario.contact.element_length_m
-    interior_m = (scenario.n_rail_cells - 2 * (nx - 1)) * dx
+    cells = interior_slice(scenario.n_rail_cells, nx)
+    interior_m = (cells.stop - cells.start) * dx
     for wavelength in wavelengths_m:
         if not 2 * dx <= wavelength <= interior_m:
             raise InputError("--wavelengths", f"{wavelength:g} m is outside two elements ({2 * dx:g} m) to the "
                              f"interior of the analysed rail ({interior_m:g} m)")
     if not scenario.dynamics.solve_contact:
         raise InputError("dynamics.solve_contact", "is false: the scenario wears nothing, so it has no growth rate")
-    if not probe_amplitude_m > 0:
-        raise InputError("--probe-amplitude", f"must be positive (got {probe_amplitude_m:g} m)")
+    if scenario.direction == "alternating":
+        raise InputError("direction", "alternating: a growth map is one passage's, in one direction (forward or "
+                                      "backward); alternating traffic grows as the mean of the two maps")
     base = scenario.canonical()
     width = probe_width_m(scenario)
     tasks = []
@@ -133,23 +149,29 @@ def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
         for wavelength in wavelengths_m:
             for amplitude in (probe_amplitude_m, 0.5 * probe_amplitude_m):
                 tasks.append(Task(v, wavelength, amplitude, probe_scenario(base, v, wavelength, amplitude, width)))
-    first_probe = tasks[1].scenario
-    try:
-        prepare(scenario_from_dict(first_probe, base_dir=scenario._base_dir))
-    except InputError as error:
-        raise InputError(f"scenario with probe: {error.field}", error.problem) from None
+    for v in speeds_m_per_s:  # what depends on the speed (its bound, the step rate) and on the probe
+        probe = next(t for t in tasks if t.speed_m_per_s == v and t.wavelength_m is not None)
+        try:
+            prepare(scenario_from_dict(probe.scenario, base_dir=scenario._base_dir))
+        except InputError as error:
+            raise InputError(f"--speeds {v:g} m/s, scenario with probe: {error.field}", error.problem) from None
     return tasks
 
 
 def run_task(scenario: dict, base_dir: str, wavelengths_m: list[float]) -> dict:
     """On a worker: one passage with the normal `corrugate.run` (into a temporary file); returns the
-    complex amplitudes of the centre-line wear and of the initial surface at each wavelength."""
+    complex amplitudes of the centre-line wear and of the initial surface at each wavelength, or
+    {"error": one line} if the passage failed (returned, not raised: Dask would log its traceback)."""
     from . import run
     from .config import scenario_from_dict
+    from .sweep import one_line
 
     with tempfile.TemporaryDirectory(prefix="corrugate-growth-") as folder:
-        results = run(scenario_from_dict(scenario, base_dir=Path(base_dir)), Path(folder) / "point.h5",
-                      command_line="corrugate growth (one probe passage)")
+        try:
+            results = run(scenario_from_dict(scenario, base_dir=Path(base_dir)), Path(folder) / "point.h5",
+                          command_line="corrugate growth (one probe passage)")
+        except Exception as error:  # noqa: BLE001 - reported by the client as one line
+            return {"error": one_line(error)}
         nx = int(results.attrs["elements_x"])
         wear, x = interior_line(results["wear_depth_m"][0], results.x_m, nx)
         profile, _ = interior_line(results.initial_surface_depth_m, results.x_m, nx)
@@ -165,6 +187,7 @@ class GrowthMap:
     ratio_half_probe: np.ndarray      # H with b0 / 2
     probe_amplitude_m: float
     probe_width_m: float
+    rolling_sign: int = 1             # +1: the passages roll in +x, -1 (direction: backward) in -x
 
     @property
     def relative_growth_per_passage(self) -> np.ndarray:
@@ -172,7 +195,8 @@ class GrowthMap:
 
     @property
     def drift_m_per_passage(self) -> np.ndarray:
-        return -np.angle(1.0 + self.ratio) * self.wavelength_m[None, :] / (2.0 * math.pi)
+        """The drift in the rolling direction (H is taken on the rail's own x)."""
+        return -self.rolling_sign * np.angle(1.0 + self.ratio) * self.wavelength_m[None, :] / (2.0 * math.pi)
 
     @property
     def linearity_relative_change(self) -> np.ndarray:
@@ -191,6 +215,7 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
                probe_amplitude_m: float = DEFAULT_PROBE_AMPLITUDE_M, progress=None) -> GrowthMap:
     """Run every passage of the map on the Dask `client` and form H per (speed, wavelength).
     `progress(done, total, done, total)` after each passage (corrugate.progress.points_progress)."""
+    from .direction import passage_directions
     from .engine import as_they_finish
 
     tasks = plan_tasks(scenario, speeds_m_per_s, wavelengths_m, probe_amplitude_m)
@@ -201,6 +226,11 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
         if progress is not None:
             progress(count, len(tasks), count, len(tasks))
     results = [future.result() for future in futures]
+    for task, result in zip(tasks, results):
+        if "error" in result:
+            probe = "the reference passage" if task.wavelength_m is None else \
+                f"the probe of {task.wavelength_m:g} m, b0 = {task.probe_amplitude_m:g} m"
+            raise InputError(f"--speeds {task.speed_m_per_s:g} m/s", f"{probe}: {result['error']}")
     speeds = np.asarray(speeds_m_per_s, dtype=float)
     wavelengths = np.asarray(wavelengths_m, dtype=float)
     ratio = np.zeros((speeds.size, wavelengths.size), dtype=complex)
@@ -215,7 +245,11 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
         # the probe's own part of wear and profile: the scenario's rail may have that wavelength too
         h = (result["wear"][0] - ref["wear"][j]) / (result["profile"][0] - ref["profile"][j])
         (ratio if t.probe_amplitude_m == probe_amplitude_m else half)[i, j] = h
-    return GrowthMap(speeds, wavelengths, ratio, half, probe_amplitude_m, probe_width_m(scenario))
+    if not (np.all(np.isfinite(ratio)) and np.all(np.isfinite(half)) and np.all(half != 0.0)):
+        raise InputError("--probe-amplitude", f"{probe_amplitude_m:g} m leaves no measurable wear ratio "
+                                              "(H is not finite or zero): take a larger probe")
+    sign = passage_directions(scenario.direction, 1)[0]
+    return GrowthMap(speeds, wavelengths, ratio, half, probe_amplitude_m, probe_width_m(scenario), sign)
 
 
 def write_growth(path: str | Path, growth: GrowthMap, scenario, command_line: str = "") -> Path:
@@ -246,6 +280,7 @@ def write_growth(path: str | Path, growth: GrowthMap, scenario, command_line: st
         attrs={"format": "corrugate-growth-1", "corrugate_version": __version__,
                "scenario_yaml": scenario.to_yaml(), "probe_amplitude_m": growth.probe_amplitude_m,
                "probe_width_m": growth.probe_width_m, "linearity_tolerance": LINEARITY_TOLERANCE,
+               "rolling_direction": growth.rolling_sign,
                "wear_scale": float(scenario.wear.scale), "command_line": command_line,
                "natural_frequencies_Hz": json.dumps(frequencies)},
     )
@@ -269,14 +304,21 @@ def open_growth(path: str | Path):
 
 def parse_values(text: Optional[str], option: str) -> Optional[list[float]]:
     """`a,b,c` or `START:STOP:NUM` (NUM evenly spaced values, both ends included)."""
+    from .bounds import MAX_POINTS, require_count
+
     if text is None:
         return None
     try:
         if ":" in text:
             start, stop, num = text.split(":")
-            if int(num) < 1:
-                raise ValueError
-            return [float(v) for v in np.linspace(float(start), float(stop), int(num))]
-        return [float(part) for part in text.split(",") if part.strip()]
+            start, stop, num = float(start), float(stop), int(num)
+            values = [start, stop]
+        else:
+            values = [float(part) for part in text.split(",") if part.strip()]
+            num = len(values)
     except ValueError:
         raise InputError(option, f"expected a,b,c or START:STOP:NUM (got {text!r})") from None
+    if not all(math.isfinite(v) for v in values):
+        raise InputError(option, f"every value must be a finite number (got {text!r})")
+    require_count(option, num, MAX_POINTS, "values")
+    return [float(v) for v in np.linspace(start, stop, num)] if ":" in text else values

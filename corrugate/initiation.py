@@ -28,7 +28,7 @@ import functools
 
 import numpy as np
 
-from .analysis import file_dynamics_parameters, interior_slice, scenario_of
+from .analysis import file_dynamics_parameters, interior_extent_m, interior_slice, scenario_of
 from .defects import defects
 from .passage import centre_line
 
@@ -36,6 +36,8 @@ DEFAULT_BIN_M = 0.05
 #: the undulation's wavelengths [m]: longer ones are the local trend, shorter ones the copy of a cell-scale
 #: roughness (the paper's corrugation is 80-280 mm; band_weight tapers one octave beyond each end)
 BAND_M = (0.04, 0.4)
+#: the bins along the rail of `undulation_map` [m]
+MAP_BIN_M = 0.02
 ZERO_PADDING = 8
 
 
@@ -63,15 +65,15 @@ def side_regions(results) -> list[dict]:
     nx = int(results.attrs.get("elements_x", 21))
     x = results.x_m
     dx = float(x[1] - x[0])
-    interior = interior_slice(x.size, nx)
+    first, last = interior_extent_m(x, nx)
     found = sorted(defects(scenario_of(results).get("irregularities", []), x.size * dx),
                    key=lambda d: d["start_m"])
     reach = nx * dx
     edges = [(d["start_m"] - reach, d["end_m"] + reach) for d in found]
     out = []
     for i, d in enumerate(found):
-        lo_end = edges[i - 1][1] if i > 0 else x[interior.start] - 0.5 * dx
-        hi_end = edges[i + 1][0] if i + 1 < len(found) else x[interior.stop - 1] + 0.5 * dx
+        lo_end = edges[i - 1][1] if i > 0 else first
+        hi_end = edges[i + 1][0] if i + 1 < len(found) else last
         plus = np.flatnonzero((x >= edges[i][1]) & (x <= hi_end))
         minus = np.flatnonzero((x <= edges[i][0]) & (x >= lo_end))
         out.append({**d, "+x": plus if plus.size >= 4 else None, "-x": minus if minus.size >= 4 else None})
@@ -178,7 +180,7 @@ def band_passed(line: np.ndarray, dx: float, shortest_m: float, longest_m: float
     return np.fft.irfft(np.fft.rfft(both) * band_weight(wavelength, shortest_m, longest_m), both.size)[:u.size]
 
 
-def undulation_map(results, bin_m: float = 0.02, shortest_m: float = BAND_M[0], longest_m: float = BAND_M[1],
+def undulation_map(results, bin_m: float = MAP_BIN_M, shortest_m: float = BAND_M[0], longest_m: float = BAND_M[1],
                    line=None):
     """(bin centres x [m], RMS [m] of shape (passages, bins)): the accumulated wear's undulation
     (`band_passed`) as RMS in bins along the interior after each passage, on each side region of the
