@@ -31,6 +31,7 @@ from .bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, MAX_SPEED_M_PER_S
                      NonNegativeFloat, PoissonRatio, PositiveFloat, RadiusM, ShearModulusPa, SpeedMPerS, SpinPerM,
                      WheelsetAngleDeg, require_memory)
 from .errors import InputError, from_validation_error
+from .yaml_input import read_yaml_file
 
 #: Eq. (2): creepages of wheel 1 and wheel 2 (spin converted from 1/mm to 1/m).
 PAPER_CREEPAGES = {
@@ -536,17 +537,8 @@ def scenario_from_dict(data: object, source: str = "", base_dir: Path | None = N
 
 def load_scenario(path: str | Path) -> Scenario:
     """Read and validate a scenario YAML file; InputError (one line, naming the field) if it is bad."""
-    import yaml
-
     path = Path(path)
-    if not path.is_file():
-        raise InputError(str(path), "no such scenario file")
-    try:
-        text = path.read_text()
-        data = yaml.safe_load(text)
-    except (yaml.YAMLError, UnicodeDecodeError) as error:
-        first = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
-        raise InputError(str(path), f"not a YAML file ({first})") from None
+    data = read_yaml_file(path, "scenario file")
     scenario = scenario_from_dict(data, source="", base_dir=path.resolve().parent, file_name=str(path))
     if scenario.name is None:
         scenario.name = path.stem

@@ -37,6 +37,7 @@ from pydantic import BaseModel, Field, ValidationError
 from .atomic import atomic_output
 from .bounds import INPUT_MODEL_CONFIG, MAX_POINTS, require_count
 from .errors import InputError, from_validation_error
+from .yaml_input import read_model_file, read_yaml_file
 from .store import PER_PASSAGE_SCALARS, complete_passages, partial_path
 
 MANIFEST = "sweep.csv"
@@ -118,30 +119,15 @@ def set_dotted(data: dict, path: str, value: Any) -> None:
 
 def load_sweep(path: str | Path) -> Sweep:
     """Read a sweep file, expand and validate every point; InputError naming the point and field."""
-    import yaml
-
     path = Path(path)
-    if not path.is_file():
-        raise InputError(str(path), "no such sweep file")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError) as error:
-        raise InputError(str(path), f"not a YAML file ({str(error).strip().splitlines()[0]})") from None
-    if not isinstance(data, dict):
-        raise InputError(str(path), "expected a mapping with base, vary and mode")
-    try:
-        spec = SweepFile.model_validate(data)
-    except ValidationError as error:
-        raise from_validation_error(error, str(path), data) from None
+    spec, _ = read_model_file(path, "sweep file", SweepFile)
     base_dir = path.resolve().parent
     if isinstance(spec.base, str):
         base_path = base_dir / spec.base
-        if not base_path.is_file():
-            raise InputError("base", f"no such scenario file: {base_path}")
         try:
-            base = yaml.safe_load(base_path.read_text()) or {}
-        except yaml.YAMLError as error:
-            raise InputError("base", f"{base_path} is not a YAML file ({str(error).splitlines()[0]})") from None
+            base = read_yaml_file(base_path, "scenario file") or {}
+        except InputError as error:
+            raise InputError("base", f"{base_path}: {error.problem}") from None
         if not isinstance(base, dict):
             raise InputError("base", f"{base_path} is not a mapping of keys to values")
         base_dir = base_path.resolve().parent

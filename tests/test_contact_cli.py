@@ -99,4 +99,4 @@ def test_not_yaml(tmp_path):
     path = tmp_path / "bad.yaml"
     path.write_text("grid: [1, 2\n")
     run = corrugate("contact", path)
-    assert run.returncode == 2 and "not valid YAML" in run.stderr and len(run.stderr.strip().splitlines()) == 1
+    assert run.returncode == 2 and "not a YAML file" in run.stderr and len(run.stderr.strip().splitlines()) == 1

@@ -11,14 +11,14 @@ from pathlib import Path
 from typing import Literal, Optional
 
 import numpy as np
-import yaml
-from pydantic import BaseModel, Field, ValidationError, model_validator
+from pydantic import BaseModel, Field, model_validator
 
 from ..atomic import atomic_output
 from ..bounds import (INPUT_MODEL_CONFIG, MAX_CONTACT_ELEMENTS, RADIUS_RANGE_M, SHEAR_MODULUS_RANGE_PA,
                       SPIN_LIMIT_PER_M, CreepageRatio, FrictionCoefficient, PoissonRatio, SpeedMPerS,
                       require_memory)
-from ..errors import InputError, from_validation_error
+from ..errors import InputError
+from ..yaml_input import read_model_file
 from .grid import ContactGrid, Creepage, Material
 from .rolling import RollingStep, TransientRolling, quadratic_gap
 from .solution import SolverDidNotConverge
@@ -114,18 +114,7 @@ class CaseResult:
 def load_case(path: Path) -> ContactCase:
     """Read and validate a case file; problems become one-line InputErrors naming the field."""
     path = Path(path)
-    if not path.is_file():
-        raise InputError(str(path), "no such file")
-    try:
-        raw = yaml.safe_load(path.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError) as error:
-        raise InputError(str(path), f"not valid YAML ({str(error).splitlines()[0]})") from None
-    if not isinstance(raw, dict):
-        raise InputError(str(path), "must be a YAML mapping of keys to values")
-    try:
-        case = ContactCase.model_validate(raw)
-    except ValidationError as error:
-        raise from_validation_error(error, str(path), raw) from None
+    case, _ = read_model_file(path, "contact case file", ContactCase)
     if case.gap.extra_mm is not None:
         extra = Path(case.gap.extra_mm)
         case.gap.extra_mm = str(extra if extra.is_absolute() else (path.parent / extra))
