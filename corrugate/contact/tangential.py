@@ -31,22 +31,30 @@ from .slot_blocks import SlotBlocks, leading_edge_first
 from .solution import SolverDidNotConverge, TangentialSolution
 
 
+#: Newton iterations of the element solve. From the lower end of the bracket Newton rises monotonically
+#: to the root (phi is convex and decreasing there). On square elements D is isotropic, the bracket is a
+#: point and one step ends it; on 2:1 elements (0.8 x 0.4 mm) the paper's case needs 5 (measured)
+NEWTON_ITERATIONS = 50
+
+
 @njit(cache=True)
-def _slip_element(rx, ry, dxx, dyy, bound):
+def _slip_element(rx, ry, dxx, dyy, bound, max_iterations=NEWTON_ITERATIONS):
     """Exact solution of one element's problem: minimise 1/2 p.D p + r.p over |p| <= bound.
 
-    Returns (px, py, sticks). In slip, p = -bound e with e = (rx/(lam + bound dxx), ry/(lam + bound dyy))
-    and |e| = 1; the root lam > 0 lies in [|r| - bound max(D), |r| - bound min(D)].
+    Returns (px, py, sticks, converged). In slip, p = -bound e with e = (rx/(lam + bound dxx),
+    ry/(lam + bound dyy)) and |e| = 1; the root lam > 0 lies in [|r| - bound max(D), |r| - bound min(D)].
+    converged is False when Newton's step is still above 1e-15 of |lam| + |r| after max_iterations.
     """
     tx = -rx / dxx
     ty = -ry / dyy
     if tx * tx + ty * ty <= bound * bound:
-        return tx, ty, True
+        return tx, ty, True, True
     alpha = bound * dxx
     beta = bound * dyy
     rnorm = np.sqrt(rx * rx + ry * ry)
     lam = max(rnorm - max(alpha, beta), 0.0)
-    for _ in range(50):
+    converged = False
+    for _ in range(max_iterations):
         ax = lam + alpha
         ay = lam + beta
         phi = rx * rx / (ax * ax) + ry * ry / (ay * ay) - 1.0
@@ -54,11 +62,12 @@ def _slip_element(rx, ry, dxx, dyy, bound):
         step = phi / dphi
         lam -= step
         if abs(step) <= 1e-15 * (abs(lam) + rnorm):
+            converged = True
             break
     ex = rx / (lam + alpha)
     ey = ry / (lam + beta)
     norm = np.sqrt(ex * ex + ey * ey)
-    return -bound * ex / norm, -bound * ey / norm, False
+    return -bound * ex / norm, -bound * ey / norm, False, converged
 
 
 @njit(cache=True)
@@ -126,19 +135,22 @@ def _apply(B, qx, qy):
 
 
 @njit(cache=True, fastmath=True)
-def _sweep(B, order, bound, sx, sy, px, py, stick, skip):
+def _sweep(B, order, bound, sx, sy, px, py, stick, skip, newton_iterations):
     """One Gauss-Seidel sweep over the elements in `order`, (px, py) and the slip (sx, sy) updated in
-    place. Returns (largest change, largest traction)."""
+    place. Returns (largest change, largest traction, elements whose Newton did not converge)."""
     n = bound.size
     largest = 0.0
     scale = 0.0
+    unconverged = 0
     for j in order:
         dxx = B[j, 0, j]
         dyy = B[j, 2, j]
         rx = sx[j] - dxx * px[j]
         ry = sy[j] - dyy * py[j]
-        qx, qy, sticks = _slip_element(rx, ry, dxx, dyy, bound[j])
+        qx, qy, sticks, newton_converged = _slip_element(rx, ry, dxx, dyy, bound[j], newton_iterations)
         stick[j] = sticks
+        if not newton_converged:
+            unconverged += 1
         scale = max(scale, np.sqrt(qx * qx + qy * qy))
         dpx = qx - px[j]
         dpy = qy - py[j]
@@ -152,7 +164,7 @@ def _sweep(B, order, bound, sx, sy, px, py, stick, skip):
         for k in range(n):  # the coefficients are symmetric: row j is column j
             sx[k] += row[0, k] * dpx + row[1, k] * dpy
             sy[k] += row[1, k] * dpx + row[2, k] * dpy
-    return largest, scale
+    return largest, scale, unconverged
 
 
 @njit(cache=True, fastmath=True)
@@ -192,14 +204,16 @@ def _anderson_mix(G, S, F, count, px, py, sx, sy):
 
 
 @njit(cache=True)
-def _gauss_seidel(B, order, bound, bx, by, px, py, relative_tolerance, max_sweeps, memory):
+def _gauss_seidel(B, order, bound, bx, by, px, py, relative_tolerance, max_sweeps, memory,
+                  newton_iterations=NEWTON_ITERATIONS):
     """Block Gauss-Seidel over the contact elements, accelerated by Anderson mixing of the last
     `memory` sweeps (40% fewer sweeps on the paper's case, measured); (px, py) updated in place.
 
     Converged when no traction changes in a sweep by more than relative_tolerance times the largest
     traction; changes below a tenth of that are not applied, so converged regions cost nothing. The
     mixing history restarts whenever a sweep changes more than the one before it.
-    Returns (slip x, slip y, stick, sweeps, converged)."""
+    Returns (slip x, slip y, stick, sweeps, converged, newton_failures): the last is the number of
+    elements whose Newton solve did not converge in the last sweep (the solution is not exact there)."""
     n = bound.size
     ux, uy = _apply(B, px, py)
     sx = bx + ux
@@ -217,11 +231,13 @@ def _gauss_seidel(B, order, bound, bx, by, px, py, relative_tolerance, max_sweep
     previous_change = np.inf
     sweeps = 0
     converged = False
+    newton_failures = 0
     for sweep in range(max_sweeps):
         sweeps = sweep + 1
         old_x[:] = px
         old_y[:] = py
-        largest, scale = _sweep(B, order, bound, sx, sy, px, py, stick, 0.1 * relative_tolerance * scale)
+        largest, scale, newton_failures = _sweep(B, order, bound, sx, sy, px, py, stick,
+                                                 0.1 * relative_tolerance * scale, newton_iterations)
         if largest <= relative_tolerance * scale:
             converged = True
             break
@@ -246,7 +262,7 @@ def _gauss_seidel(B, order, bound, bx, by, px, py, relative_tolerance, max_sweep
         count += 1
         if count >= 2:
             _anderson_mix(G, S, F, count, px, py, sx, sy)
-    return sx, sy, stick, sweeps, converged
+    return sx, sy, stick, sweeps, converged, newton_failures
 
 
 class ContactElements:
@@ -340,6 +356,7 @@ class GaussSeidelTangentialSolver:
         self.relative_tolerance = relative_tolerance  # of max |p_tau|: 1e-3 of the agreement required
         self.max_sweeps = max_sweeps
         self.anderson_memory = anderson_memory
+        self.newton_iterations = NEWTON_ITERATIONS  # cap of the element solve; non-convergence raises
         self.extrapolate = True  # warm start extrapolated from the last steps (off for steady rolling)
         self._kt = tuple(np.ascontiguousarray(k.T) for k in (kernels.xx, kernels.yy, kernels.xy))
         self._blocks = SlotBlocks(self._kt, self.grid.shape) if update_blocks else GatheredBlocks(self._kt, self.grid.shape)
@@ -388,10 +405,15 @@ class GaussSeidelTangentialSolver:
             px, py = extrapolated_start(history, iy, ix)
         else:
             px, py = initial_traction[0, iy, ix].copy(), initial_traction[1, iy, ix].copy()
-        sx, sy, stick, sweeps, converged = _gauss_seidel(B, order, bound, bx, by, px, py, self.relative_tolerance,
-                                                         self.max_sweeps, self.anderson_memory)
+        sx, sy, stick, sweeps, converged, newton_failures = _gauss_seidel(
+            B, order, bound, bx, by, px, py, self.relative_tolerance, self.max_sweeps, self.anderson_memory,
+            self.newton_iterations)
         if not converged:
             raise SolverDidNotConverge(f"tangential Gauss-Seidel did not converge in {sweeps} sweeps")
+        if newton_failures:
+            raise SolverDidNotConverge(
+                f"tangential element solve: Newton did not converge in {self.newton_iterations} iterations "
+                f"on {newton_failures} slipping element(s) in the last Gauss-Seidel sweep")
         traction[0, iy, ix], traction[1, iy, ix] = px, py
         slip[0, iy, ix], slip[1, iy, ix] = np.where(stick, 0.0, sx), np.where(stick, 0.0, sy)
         stick_grid[iy, ix] = stick

@@ -1,0 +1,65 @@
+"""The contact solver's iterations report when they stop short (issue 11): Newton in the element solve,
+Gauss-Seidel's skipped updates, the steady fixed point's stopping test."""
+
+import numpy as np
+import pytest
+
+from contact_cases import PAPER_CREEPAGE, PAPER_MATERIAL, PAPER_NORMAL_FORCE, FRICTION, SPEED, paper_gap
+from corrugate.contact import ContactGrid, SolverDidNotConverge, TransientRolling, make_solver
+from corrugate.contact.tangential import NEWTON_ITERATIONS, _slip_element
+
+# 2:1 elements: the self coefficients A_xx and A_yy differ, so Newton iterates (on square elements the
+# element problem is isotropic and one step solves it exactly)
+RECTANGULAR = ContactGrid(21, 42, 0.8e-3, 0.4e-3)
+
+
+def brute_force_element(rx, ry, dxx, dyy, bound, n=200001):
+    """The minimum of 1/2 p.D p + r.p on the circle |p| = bound, by dense sampling and a local refinement."""
+    theta = np.linspace(-np.pi, np.pi, n)
+    for _ in range(3):
+        px, py = bound * np.cos(theta), bound * np.sin(theta)
+        e = 0.5 * (dxx * px * px + dyy * py * py) + rx * px + ry * py
+        best = theta[np.argmin(e)]
+        width = 4 * (theta[1] - theta[0])
+        theta = np.linspace(best - width, best + width, n)
+    return bound * np.cos(best), bound * np.sin(best)
+
+
+def test_element_newton_reports_non_convergence_and_converges_by_default():
+    rx, ry, dxx, dyy, bound = 3.0, 1.0, 1.0, 4.0, 1.0  # slips: the unconstrained minimum (-3, -0.25) is outside
+    *_, sticks, converged = _slip_element(rx, ry, dxx, dyy, bound, 2)
+    assert not sticks and not converged
+    px, py, sticks, converged = _slip_element(rx, ry, dxx, dyy, bound, NEWTON_ITERATIONS)
+    assert not sticks and converged
+    assert np.hypot(px, py) == pytest.approx(bound, rel=1e-14)
+    bx, by = brute_force_element(rx, ry, dxx, dyy, bound)
+    # the energy is flat at its minimum: sampling finds the angle to about sqrt(machine epsilon)
+    assert px == pytest.approx(bx, abs=1e-7) and py == pytest.approx(by, abs=1e-7)
+    # KKT: the gradient D p + r points along -p (a non-negative multiplier on |p| <= bound)
+    gx, gy = dxx * px + rx, dyy * py + ry
+    assert gx * py - gy * px == pytest.approx(0.0, abs=1e-13)
+    assert gx * px + gy * py < 0.0
+
+
+def test_gauss_seidel_raises_when_an_element_newton_does_not_converge():
+    solver = make_solver("fast", RECTANGULAR, PAPER_MATERIAL, FRICTION)
+    solver._tangential.newton_iterations = 3  # the paper's case on 2:1 elements needs 5
+    rolling = TransientRolling(solver, PAPER_CREEPAGE, RECTANGULAR.dx, SPEED)
+    with pytest.raises(SolverDidNotConverge, match="Newton did not converge in 3 iterations"):
+        for _ in range(5):
+            rolling.step(paper_gap(RECTANGULAR), PAPER_NORMAL_FORCE)
+
+
+def test_rectangular_elements_agree_with_clarabel_with_the_default_newton_cap():
+    """Where Newton iterates (2:1 elements), five transient steps from zero traction agree with the
+    reference within the backends test's tolerance: tractions 1e-3 of f pmax."""
+    fast = TransientRolling(make_solver("fast", RECTANGULAR, PAPER_MATERIAL, FRICTION), PAPER_CREEPAGE,
+                            RECTANGULAR.dx, SPEED)
+    reference = TransientRolling(make_solver("clarabel", RECTANGULAR, PAPER_MATERIAL, FRICTION), PAPER_CREEPAGE,
+                                 RECTANGULAR.dx, SPEED)
+    for _ in range(5):
+        a = fast.step(paper_gap(RECTANGULAR), PAPER_NORMAL_FORCE)
+        b = reference.step(paper_gap(RECTANGULAR), PAPER_NORMAL_FORCE)
+    scale = FRICTION * b.pressure.max()
+    assert np.abs(a.traction - b.traction).max() <= 1e-3 * scale
+    assert (~a.stick[a.contact]).any()  # elements slip, so Newton ran
