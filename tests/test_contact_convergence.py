@@ -63,3 +63,46 @@ def test_rectangular_elements_agree_with_clarabel_with_the_default_newton_cap():
     scale = FRICTION * b.pressure.max()
     assert np.abs(a.traction - b.traction).max() <= 1e-3 * scale
     assert (~a.stick[a.contact]).any()  # elements slip, so Newton ran
+
+
+def local_optimality_residual(kernels, traction, pressure, rigid_slip, previous_traction):
+    """The largest change that solving each contact element's problem exactly, given all the others'
+    tractions, would make, relative to max |p_tau|: the slip b + A p from the dense matrix."""
+    grid = kernels.grid
+    A = kernels.tangential_matrix(0)
+    n = grid.size
+    if previous_traction is None:
+        u_prev = np.zeros((2,) + grid.shape)
+    else:
+        u_prev = kernels.tangential_displacement(previous_traction, shift_x=1)
+    p = traction.reshape(2, -1)
+    slip = (rigid_slip - u_prev).reshape(2, -1) + (A @ p.reshape(-1)).reshape(2, -1)
+    bound = FRICTION * pressure.reshape(-1)
+    residual = 0.0
+    for j in np.flatnonzero(bound > 0.0):
+        dxx, dyy = A[j, j], A[n + j, n + j]
+        qx, qy, _, converged = _slip_element(slip[0, j] - dxx * p[0, j], slip[1, j] - dyy * p[1, j], dxx, dyy, bound[j])
+        assert converged
+        residual = max(residual, abs(qx - p[0, j]), abs(qy - p[1, j]))
+    return residual / np.hypot(p[0], p[1]).max()
+
+
+def test_gauss_seidel_solution_satisfies_every_element_condition():
+    """Gauss-Seidel stops when no element changed by more than tol = 1e-6 of max |p_tau| in a sweep and
+    does not apply changes below 0.1 tol. At that point every element's exact solution given the others
+    lies within 2 tol of its traction: the skipped changes are below 0.1 tol, and the changes of the
+    elements updated after it in the last sweep (each at most tol) move it by their coupling (measured
+    up to 1.2 tol over these 30 steps, with and without skipping alike). Paper's case from zero traction,
+    where the slip area grows at every step."""
+    grid = ContactGrid(21, 21, 0.8e-3, 0.8e-3)
+    solver = make_solver("fast", grid, PAPER_MATERIAL, FRICTION)
+    tol = solver._tangential.relative_tolerance
+    rolling = TransientRolling(solver, PAPER_CREEPAGE, grid.dx, SPEED)
+    rigid_slip = PAPER_CREEPAGE.rigid_slip(grid, grid.dx)
+    worst = 0.0
+    for _ in range(30):
+        previous = rolling.traction
+        step = rolling.step(paper_gap(grid), PAPER_NORMAL_FORCE)
+        worst = max(worst, local_optimality_residual(solver.kernels, step.traction, step.pressure, rigid_slip, previous))
+    assert (~step.stick[step.contact]).any()
+    assert worst <= 2.0 * tol
