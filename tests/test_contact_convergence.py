@@ -106,3 +106,71 @@ def test_gauss_seidel_solution_satisfies_every_element_condition():
         worst = max(worst, local_optimality_residual(solver.kernels, step.traction, step.pressure, rigid_slip, previous))
     assert (~step.stick[step.contact]).any()
     assert worst <= 2.0 * tol
+
+
+class LinearContraction:
+    """A stand-in for the transient step: p -> p* + r (p - p*), a contraction with rate r."""
+
+    def __init__(self, rate, grid):
+        self.rate = rate
+        self.grid = grid
+        self.fixed_point = np.ones((2,) + grid.shape)
+        self.steady_tolerance = 1e-8
+        self.steady_rate_window = 3
+
+    def previous_displacement(self, traction, pressure):
+        return traction
+
+    def tangential_step(self, pressure, rigid_slip, previous, initial_traction=None):
+        from corrugate.contact import TangentialSolution
+        traction = self.fixed_point + self.rate * (initial_traction - self.fixed_point)
+        return TangentialSolution(traction, np.zeros_like(traction), np.zeros(self.grid.shape, dtype=bool))
+
+    def _set_step_tolerance(self, relative_tolerance):
+        pass
+
+
+@pytest.mark.parametrize("rate", [0.5, 0.87, 0.99, 0.999])
+def test_steady_fixed_point_stops_within_tolerance_of_the_fixed_point(rate):
+    """A stop on the change alone (1e-8 of max |p_tau|) would leave a rate-0.999 iteration 1e-5 from its
+    fixed point; the stop on the contraction-rate estimate is within the tolerance for every rate."""
+    from corrugate.contact.solver import ContactSolver
+    model = LinearContraction(rate, ContactGrid(3, 3, 1e-3, 1e-3))
+    solution = ContactSolver.steady_fixed_point(model, None, None, max_steps=100000)
+    error = np.abs(solution.traction - model.fixed_point).max() / np.hypot(*solution.traction).max()
+    assert error <= model.steady_tolerance
+    assert error >= 0.05 * model.steady_tolerance  # and it did not go on much longer than needed
+
+
+def test_steady_fixed_point_raises_when_it_does_not_contract():
+    from corrugate.contact.solver import ContactSolver
+    model = LinearContraction(1.0, ContactGrid(3, 3, 1e-3, 1e-3))
+    model.fixed_point = np.zeros((2,) + model.grid.shape)
+    model.tangential_step = lambda pressure, rigid_slip, previous, initial_traction=None: __import__(
+        "corrugate.contact", fromlist=["TangentialSolution"]).TangentialSolution(
+        initial_traction + 1.0, np.zeros_like(initial_traction), np.zeros(model.grid.shape, dtype=bool))
+    with pytest.raises(SolverDidNotConverge, match="did not settle to steady rolling in 200 steps"):
+        ContactSolver.steady_fixed_point(model, None, None, max_steps=200)
+
+
+def test_carter_strip_steady_rolling_is_within_tolerance_of_its_fixed_point():
+    """Carter's strip (contraction rate near 1: the old stop on the change alone was 4.0e-6 of max
+    |p_tau| from the fixed point at tol 1e-7): the steady solution, stepped 300 times more at 1e-12,
+    moves by less than the steady tolerance."""
+    from corrugate.contact import Creepage, Material
+    a, p0, f = 4e-3, 1.0e9, 0.3
+    material = Material(7.8125e10, 0.3)
+    grid = ContactGrid(40, 11, 2 * a / 40, 20 * a / 11)
+    X, _ = grid.mesh()
+    pressure = p0 * np.sqrt(np.clip(1 - (X / a) ** 2, 0, None))
+    W = Creepage(-2 * f * p0 * 0.5 / material.contact_modulus, 0, 0).rigid_slip(grid, grid.dx)
+    solver = make_solver("fast", grid, material, f)
+    steady = solver.steady(pressure, W)
+    traction = steady.traction
+    solver._tangential.relative_tolerance = 1e-12
+    solver._tangential.extrapolate = False
+    for _ in range(300):
+        traction = solver.tangential_step(pressure, W, solver.previous_displacement(traction, pressure),
+                                          initial_traction=traction).traction
+    error = np.abs(steady.traction - traction).max() / np.hypot(traction[0], traction[1]).max()
+    assert error <= solver.steady_tolerance

@@ -66,22 +66,55 @@ class ContactSolver(ABC):
         """Forget what earlier solves left behind (factors, warm starts): a passage starts afresh, so
         that a resumed run repeats an uninterrupted one bit for bit."""
 
-    #: fixed point of transient steps reached when no traction changes by more than this times max |p_tau|
+    #: fixed point of transient steps reached when its estimated distance to the fixed point, from the
+    #: contraction rate of the steps, is below this times max |p_tau|
     steady_tolerance = 1e-8
+
+    #: successive changes whose ratios give the contraction rate (the largest of them is taken)
+    steady_rate_window = 3
+
+    def _set_step_tolerance(self, relative_tolerance: float) -> None:
+        """Solve the remaining transient steps of the fixed point at least this tightly. The reference
+        solves them to its own accuracy."""
 
     def steady_fixed_point(self, pressure: np.ndarray, rigid_slip: np.ndarray,
                            max_steps: int = 5000) -> TangentialSolution:
-        """Transient steps over an unchanging contact until the traction stops changing."""
+        """Transient steps over an unchanging contact until the traction is within steady_tolerance of
+        the fixed point. The steps contract at a rate r (measured 0.87 per step on the paper's case,
+        closer to 1 where the stick zone is long): the change c of a step leaves the traction within
+        c r / (1 - r) of the fixed point, and a stop on c alone can be far from it. r is the largest
+        ratio of successive changes over the last steady_rate_window steps and the stop needs
+        c / (1 - r) <= tol (that bounds the distance of the step before, so it holds for this one).
+        Since each step's own error is carried through the fixed point amplified by 1 / (1 - r), the
+        fast backend then solves the steps to 0.1 tol (1 - r)."""
         relative_tolerance = self.steady_tolerance
+        window = self.steady_rate_window
         traction = np.zeros((2,) + self.grid.shape)
+        changes: list[float] = []
+        estimate = np.inf
         for _ in range(max_steps):
             previous = self.previous_displacement(traction, pressure)
             solution = self.tangential_step(pressure, rigid_slip, previous, initial_traction=traction)
+            scale = float(np.hypot(solution.traction[0], solution.traction[1]).max())
             change = float(np.abs(solution.traction - traction).max())
             traction = solution.traction
-            if change <= relative_tolerance * float(np.hypot(traction[0], traction[1]).max()):
+            if change == 0.0:
                 return solution
-        raise SolverDidNotConverge(f"transient steps did not settle to steady rolling in {max_steps} steps")
+            if not scale > 0.0:
+                continue
+            changes.append(change / scale)
+            if len(changes) <= window:
+                continue
+            recent = changes[-window - 1:]
+            rate = max(b / a for a, b in zip(recent[:-1], recent[1:]))
+            if rate < 1.0:
+                estimate = changes[-1] / (1.0 - rate)
+                if estimate <= relative_tolerance:
+                    return solution
+                self._set_step_tolerance(0.1 * relative_tolerance * (1.0 - rate))
+        raise SolverDidNotConverge(
+            f"transient steps did not settle to steady rolling in {max_steps} steps (estimated distance to "
+            f"the fixed point {estimate:.2g} of max |p_tau|, tolerance {relative_tolerance:g})")
 
     @abstractmethod
     def _solve_normal(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
@@ -110,6 +143,10 @@ class FastContactSolver(ContactSolver):
         finally:
             self._tangential.relative_tolerance = default
             self._tangential.extrapolate = True
+
+    def _set_step_tolerance(self, relative_tolerance):
+        """Tighten only; steady() restores the transient steps' tolerance afterwards."""
+        self._tangential.relative_tolerance = min(self._tangential.relative_tolerance, relative_tolerance)
 
     def _solve_normal(self, gap, normal_force):
         return self._normal.solve(gap, normal_force)
