@@ -8,6 +8,20 @@ def rig_scenario(name: str = "rig", passages: int = 2, extra: str = "") -> str:
             f"dynamics: {{model: prescribed}}\n{extra}")
 
 
+def run_once(tmp_path, scenario_text: str, passages: int = 1):
+    """`corrugate run` of `scenario_text` into tmp_path/tiny.h5 with --passages; asserts exit 0, returns the file."""
+    from typer.testing import CliRunner
+
+    from corrugate.cli import app
+
+    scenario = tmp_path / "tiny.yaml"
+    scenario.write_text(scenario_text)
+    out = tmp_path / "tiny.h5"
+    result = CliRunner().invoke(app, ["run", str(scenario), "-o", str(out), "--passages", str(passages), "--no-progress"])
+    assert result.exit_code == 0, result.stderr
+    return out
+
+
 def one_line_error(result, field: str | None = None) -> str:
     """Exit code 2, one line 'error: ...' on stderr (naming `field` if given), no traceback; the line."""
     assert result.exit_code == 2, f"exit code {result.exit_code}: {result.stdout}{result.stderr}{result.exception!r}"

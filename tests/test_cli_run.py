@@ -10,6 +10,7 @@ import yaml
 import numpy as np
 from typer.testing import CliRunner
 
+from cli_checks import run_once
 from corrugate.cli import app
 from corrugate.dynamics import load_parameter_set
 from corrugate.dynamics.frequency import natural_frequencies_Hz
@@ -58,11 +59,8 @@ def test_impulse_scenario_runs_and_info_json_prints_spectrum_peaks(tmp_path):
 
 
 def test_run_info_passages_override_and_existing_output(tmp_path):
+    out = run_once(tmp_path, TINY)
     scenario = tmp_path / "tiny.yaml"
-    scenario.write_text(TINY)
-    out = tmp_path / "tiny.h5"
-    result = runner.invoke(app, ["run", str(scenario), "-o", str(out), "--passages", "1", "--no-progress"])
-    assert result.exit_code == 0, result.stderr
     text = runner.invoke(app, ["info", str(out)])
     assert text.exit_code == 0 and "complete, 1 of 1 passages" in text.stdout
 

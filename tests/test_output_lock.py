@@ -10,7 +10,7 @@ import pytest
 from filelock import FileLock, Timeout
 from typer.testing import CliRunner
 
-from cli_checks import one_line_error, rig_scenario
+from cli_checks import one_line_error, rig_scenario, run_once
 from corrugate.cli import app
 from corrugate.output_lock import lock_path
 from corrugate.simulation import Progress, run
@@ -29,11 +29,8 @@ with exclusive_output(sys.argv[1]):
 
 
 def test_a_second_writer_is_refused_while_another_process_writes_the_output(tmp_path):
+    out = run_once(tmp_path, TINY)
     scenario = tmp_path / "tiny.yaml"
-    scenario.write_text(TINY)
-    out = tmp_path / "tiny.h5"
-    first = runner.invoke(app, ["run", str(scenario), "-o", str(out), "--passages", "1", "--no-progress"])
-    assert first.exit_code == 0, first.stderr
     before = out.read_bytes()
     holder = subprocess.Popen([sys.executable, "-c", HOLD_LOCK, str(out)], stdout=subprocess.PIPE, text=True)
     try:
