@@ -22,6 +22,16 @@ from .solution import NormalSolution, SolverDidNotConverge
 MAX_ACTIVE_SET_ITERATIONS = 60
 
 
+def unloaded_solution(h: np.ndarray, grid: ContactGrid) -> NormalSolution:
+    """No load: no pressure, and the approach at which the bodies just touch (-min h)."""
+    return NormalSolution(np.zeros(grid.shape), float(-h.min()))
+
+
+def first_trial_set(h: np.ndarray) -> np.ndarray:
+    """The contact set an active-set solve starts from without a previous one: the lower half of the gap."""
+    return h <= np.quantile(h, 0.5)
+
+
 class _ContactSetFactor:
     """What one trial contact set needs: its elements, the Cholesky factor of A_CC and A_CC^-1 1."""
 
@@ -71,8 +81,8 @@ class ActiveSetNormalSolver:
         h = np.asarray(gap, dtype=float).reshape(-1)
         if normal_force <= 0.0:
             self._active = None
-            return NormalSolution(np.zeros(self.grid.shape), float(-h.min()))
-        active = self._active if self._active is not None else h <= np.quantile(h, 0.5)
+            return unloaded_solution(h, self.grid)
+        active = self._active if self._active is not None else first_trial_set(h)
         active = active.copy()
         for _ in range(MAX_ACTIVE_SET_ITERATIONS):
             if not active.any():

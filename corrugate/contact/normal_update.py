@@ -22,7 +22,7 @@ import numpy as np
 from numba import njit
 
 from .grid import ContactGrid
-from .normal import MAX_ACTIVE_SET_ITERATIONS, polonsky_keer
+from .normal import MAX_ACTIVE_SET_ITERATIONS, first_trial_set, polonsky_keer, unloaded_solution
 from .solution import NormalSolution
 
 REFACTOR_AFTER = 100_000
@@ -289,8 +289,8 @@ class UpdatedActiveSetNormalSolver:
         h = np.asarray(gap, dtype=float).reshape(-1)
         if normal_force <= 0.0:
             self._started = False
-            return NormalSolution(np.zeros(self.grid.shape), float(-h.min()))
-        trial = self._factor.in_set.copy() if self._started else h <= np.quantile(h, 0.5)
+            return unloaded_solution(h, self.grid)
+        trial = self._factor.in_set.copy() if self._started else first_trial_set(h)
         converged, p, approach = self._factor.active_set(h, normal_force / self.area, self.gap_tolerance, trial)
         self._started = converged
         if not converged:
