@@ -2,6 +2,13 @@
 Fn = 102.9 kN cos(delta)) with the fast and the Clarabel backends in the same run.
 
     .venv/bin/python benchmarks/contact.py [--clarabel-steps 10] [--repeats 5]
+    .venv/bin/python benchmarks/contact.py --grid 81
+
+With --grid N the same case runs on N x N elements over the paper's 16.8 mm patch (rolling step = one
+element; above 41 x 41 the fast backend takes its FFT path), against the paper's 21 x 21 grid timed in
+the same run as the baseline; the last line is then
+`fast_ms_per_step=<x> peak_rss_MB=<m> baseline_21_ms_per_step=<b> ratio=<x/b>`, with the process's peak
+resident memory (which includes the interpreter and its libraries, about 150 MB).
 
 A step is one normal and one tangential solve. The fast backend runs the whole case `repeats` times
 (after a warm-up that compiles the numba kernels) and its median per-step time is taken; Clarabel runs
@@ -13,6 +20,7 @@ The last line is `fast_ms_per_step=<x> clarabel_ms_per_step=<y> ratio=<y/x>`.
 from __future__ import annotations
 
 import argparse
+import resource
 import statistics
 import time
 
@@ -28,23 +36,42 @@ SPEED = 22.222
 GAP = quadratic_gap(GRID, 1 / (2 * 0.42), 1 / (2 * 0.30))
 
 
-def time_steps(backend: str, n_steps: int, loads=None, start_steady: bool = False) -> float:
+def time_steps(backend: str, n_steps: int, loads=None, start_steady: bool = False, grid: ContactGrid = GRID) -> float:
     """Seconds per step for n_steps transient steps of a fresh rolling sequence."""
-    rolling = TransientRolling(make_solver(backend, GRID, MATERIAL, 0.3), CREEPAGE, GRID.dx, SPEED)
+    gap = GAP if grid is GRID else quadratic_gap(grid, 1 / (2 * 0.42), 1 / (2 * 0.30))
+    rolling = TransientRolling(make_solver(backend, grid, MATERIAL, 0.3), CREEPAGE, grid.dx, SPEED)
     loads = np.full(n_steps, FORCE) if loads is None else loads
     if start_steady:
-        rolling.start_steady(GAP, loads[0])
+        rolling.start_steady(gap, loads[0])
     start = time.perf_counter()
     for k in range(n_steps):
-        rolling.step(GAP, loads[k])
+        rolling.step(gap, loads[k])
     return (time.perf_counter() - start) / n_steps
+
+
+def fine_grid(n: int, repeats: int) -> None:
+    """The paper's start-up on n x n elements over the same patch, and the 21 x 21 baseline."""
+    grid = ContactGrid(n, n, GRID.dx * GRID.nx / n, GRID.dy * GRID.ny / n)
+    time_steps("fast", 30)
+    time_steps("fast", 2, grid=grid)  # compile the numba kernels
+    fine = statistics.median(time_steps("fast", 30, grid=grid) for _ in range(repeats))
+    baseline = statistics.median(time_steps("fast", 30) for _ in range(repeats))
+    peak_rss_MB = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # Linux: kilobytes
+    print(f"paper case on {n} x {n} ({grid.dx * 1e3:.3f} mm), 30 transient steps from zero traction: "
+          f"fast {fine * 1e3:.2f} ms/step (median of {repeats}); 21 x 21: {baseline * 1e3:.3f} ms/step")
+    print(f"fast_ms_per_step={fine * 1e3:.3f} peak_rss_MB={peak_rss_MB:.0f} "
+          f"baseline_21_ms_per_step={baseline * 1e3:.4f} ratio={fine / baseline:.1f}")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--clarabel-steps", type=int, default=10)
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--grid", type=int, help="elements per side over the paper's patch (e.g. 81)")
     args = parser.parse_args()
+    if args.grid is not None:
+        fine_grid(args.grid, args.repeats)
+        return
 
     time_steps("fast", 30)  # compile the numba kernels (cached on disk after the first run)
     fast = statistics.median(time_steps("fast", 30) for _ in range(args.repeats))

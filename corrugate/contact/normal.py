@@ -107,21 +107,29 @@ class ActiveSetNormalSolver:
         return polonsky_keer(self.A, h, normal_force, self.area, self.grid)
 
 
-def polonsky_keer(A: np.ndarray, h: np.ndarray, force: float, area: float, grid: ContactGrid,
-                  rtol: float = 1e-13, max_iterations: int = 10000) -> NormalSolution:
-    """Bound-constrained conjugate gradients for the normal problem (Polonsky & Keer 1999)."""
+def polonsky_keer(A, h: np.ndarray, force: float, area: float, grid: ContactGrid,
+                  rtol: float = 1e-13, max_iterations: int = 10000,
+                  initial: np.ndarray | None = None) -> NormalSolution:
+    """Bound-constrained conjugate gradients for the normal problem (Polonsky & Keer 1999).
+
+    A is the dense influence matrix or a function giving A p for a flat p (influence_fft). The start
+    is a uniform pressure, or `initial` (a previous solution, rescaled to the force) where given."""
     n = h.size
-    p = np.full(n, force / (area * n))
+    apply = A.__matmul__ if isinstance(A, np.ndarray) else A
+    if initial is not None and initial.sum() > 0.0:
+        p = np.asarray(initial, dtype=float).reshape(-1) * (force / (area * initial.sum()))
+    else:
+        p = np.full(n, force / (area * n))
     t = np.zeros(n)
     delta, g_norm_old = 0.0, 1.0
     for _ in range(max_iterations):
-        gap = A @ p + h
+        gap = apply(p) + h
         contact = p > 0.0
         gap -= gap[contact].mean()
         g_norm = float(np.sum(gap[contact] ** 2))
         t = np.where(contact, gap + delta * (g_norm / g_norm_old) * t, 0.0)
         g_norm_old = g_norm
-        r = A @ t
+        r = apply(t)
         r -= r[contact].mean()
         denom = float(np.dot(r[contact], t[contact]))
         tau = float(np.dot(gap[contact], t[contact]) / denom) if denom != 0.0 else 0.0
@@ -137,5 +145,5 @@ def polonsky_keer(A: np.ndarray, h: np.ndarray, force: float, area: float, grid:
     else:
         raise SolverDidNotConverge(f"Polonsky-Keer normal solver did not converge in {max_iterations} iterations")
     contact = p > 0.0
-    approach = float(np.mean((A @ p + h)[contact]))
+    approach = float(np.mean((apply(p) + h)[contact]))
     return NormalSolution(p.reshape(grid.shape), approach)

@@ -16,10 +16,13 @@ import numpy as np
 from ..errors import InputError
 from .grid import ContactGrid, Material
 from .influence import InfluenceKernels
+from .influence_fft import InfluenceFFT
 from .normal import ActiveSetNormalSolver
+from .normal_fft import FFTNormalSolver
 from .normal_update import UpdatedActiveSetNormalSolver
 from .solution import ContactAreaAtGridEdge, NormalSolution, SolverDidNotConverge, TangentialSolution
 from .tangential import GaussSeidelTangentialSolver
+from .tangential_fft import FFTTangentialSolver
 
 BACKENDS = ("fast", "clarabel")
 
@@ -163,10 +166,34 @@ class FastContactSolver(ContactSolver):
         return self._tangential.previous_displacement(traction, np.asarray(pressure) > 0.0)
 
 
+class FFTContactSolver(FastContactSolver):
+    """The fast backend on fine grids: influence products by FFT, memory linear in the number of
+    elements (normal_fft.py, tangential_fft.py) instead of dense blocks that grow with its square."""
+
+    def __init__(self, grid: ContactGrid, material: Material, friction: float):
+        ContactSolver.__init__(self, grid, material, friction)
+        self.influence = InfluenceFFT(self.kernels)
+        self._normal = FFTNormalSolver(grid, self.influence)
+        self._tangential = FFTTangentialSolver(self.influence, friction)
+
+    def steady(self, pressure, rigid_slip):
+        """Fixed point of transient steps, each solved ten times tighter than the fixed point asks."""
+        default = self._tangential.relative_tolerance
+        self._tangential.relative_tolerance = 0.1 * self.steady_tolerance
+        try:
+            return self.steady_fixed_point(pressure, rigid_slip)
+        finally:
+            self._tangential.relative_tolerance = default
+
+
 class ClarabelContactSolver(ContactSolver):
     backend = "clarabel"
 
     def __init__(self, grid: ContactGrid, material: Material, friction: float):
+        from ..bounds import require_memory
+
+        # the dense normal (N x N) and tangential (2N x 2N) matrices, about three copies of each in cvxpy
+        require_memory("solver", 3 * 8.0 * 5 * grid.size**2, f"the clarabel reference on {grid.nx} x {grid.ny} elements")
         super().__init__(grid, material, friction)
         from .reference import ClarabelNormalProblem, ClarabelTangentialProblem
 
@@ -187,8 +214,18 @@ def check_backend(name: str, field: str = "--solver") -> None:
         raise InputError(field, f"unknown backend {name!r}; choose one of {', '.join(BACKENDS)}")
 
 
+#: grids with more elements than this (41 x 41) take the FFT path of the fast backend: on the paper's
+#: transient start-up both paths took 28 ms per step at 41 x 41 (measured with the machine loaded), the
+#: dense one 4.5 against 82 ms at 21 x 21, while the dense blocks grow with the square of the elements
+DENSE_MAX_ELEMENTS = 41 * 41
+
+
 def make_solver(backend: str, grid: ContactGrid, material: Material, friction: float) -> ContactSolver:
-    """The contact solver of the named backend: 'fast' (default) or 'clarabel' (reference)."""
-    solvers = {"fast": FastContactSolver, "clarabel": ClarabelContactSolver}
+    """The contact solver of the named backend: 'fast' (default; dense blocks up to DENSE_MAX_ELEMENTS
+    elements, FFT products beyond) or 'clarabel' (reference)."""
     check_backend(backend, field="solver")
-    return solvers[backend](grid, material, friction)
+    if backend == "clarabel":
+        return ClarabelContactSolver(grid, material, friction)
+    if grid.size > DENSE_MAX_ELEMENTS:
+        return FFTContactSolver(grid, material, friction)
+    return FastContactSolver(grid, material, friction)

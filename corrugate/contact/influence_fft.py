@@ -1,0 +1,85 @@
+"""Influence-coefficient products of Eq. (3) by FFT: memory linear in the number of elements.
+
+The coefficients depend only on the offset between field and loaded element (influence.py), so the
+displacement u_I = sum_J K(I - J) p_J is a discrete convolution. On an ny x nx grid the offsets span
+2n - 1 values per direction, so a cyclic convolution of period M >= 2n - 1 reproduces it exactly on
+the grid (no two offsets that occur coincide modulo M). The kernels' spectra are computed once; a
+product is then two real FFTs of M_y x M_x points per component instead of a dense (N, N) matrix,
+which on 81 x 81 elements would take 0.34 GB (normal) and 1.4 GB (tangential). CONTACT does the same
+for large grids (Vollebregt, CONTACT user guide, "FFT-based matrix-vector products").
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+from scipy import fft
+
+from .influence import InfluenceKernels
+
+
+def _cyclic_kernel(kernel: np.ndarray, ny: int, nx: int, shift_x: int, period: tuple[int, int]) -> np.ndarray:
+    """The kernel K[oy + ny - 1, ox + nx] placed at (oy mod M_y, ox mod M_x) for the offsets a product
+    on the grid uses: oy in [-(ny-1), ny-1], ox + shift_x in [-(nx-1), nx-1] + shift_x."""
+    my, mx = period
+    oy = np.arange(-(ny - 1), ny)
+    ox = np.arange(-(nx - 1), nx) + shift_x
+    cyclic = np.zeros(period)
+    cyclic[np.ix_(oy % my, (ox - shift_x) % mx)] = kernel[np.ix_(oy + ny - 1, ox + nx)]
+    return cyclic
+
+
+class InfluenceFFT:
+    """Normal and tangential displacement differences [m] from tractions [Pa] on the whole grid."""
+
+    def __init__(self, kernels: InfluenceKernels):
+        g = kernels.grid
+        self.grid = g
+        self.shape = g.shape
+        self.period = (fft.next_fast_len(2 * g.ny - 1, real=True), fft.next_fast_len(2 * g.nx - 1, real=True))
+        spectrum = {}
+        for shift in (0, 1):
+            for name in ("zz", "xx", "xy", "yy"):
+                if name == "zz" and shift:
+                    continue
+                cyclic = _cyclic_kernel(getattr(kernels, name), g.ny, g.nx, shift, self.period)
+                spectrum[name, shift] = fft.rfft2(cyclic)
+        self._spectrum = spectrum
+        #: the coefficient of an element on itself: A_xx(0, 0), A_yy(0, 0) (A_xy(0, 0) = 0 by symmetry)
+        self.self_xx = float(kernels.xx[g.ny - 1, g.nx])
+        self.self_yy = float(kernels.yy[g.ny - 1, g.nx])
+        self.self_zz = float(kernels.zz[g.ny - 1, g.nx])
+
+    def _forward(self, field: np.ndarray) -> np.ndarray:
+        """The spectrum of the field zero-padded to the period: the transform along x runs over the
+        grid's ny rows only, the zero rows enter the transform along y alone."""
+        rows = fft.rfft(field, n=self.period[1], axis=-1)
+        return fft.fft(rows, n=self.period[0], axis=-2)
+
+    def _inverse(self, spectrum: np.ndarray) -> np.ndarray:
+        """The field on the grid of a spectrum over the period (the rows off the grid are not transformed)."""
+        ny, nx = self.shape
+        rows = fft.ifft(spectrum, axis=-2)[..., :ny, :]
+        return fft.irfft(rows, n=self.period[1], axis=-1)[..., :nx]
+
+    def normal(self, pressure: np.ndarray) -> np.ndarray:
+        """u_3 (ny, nx) from p_3 (ny, nx): A_I3J3 p_J3."""
+        return self._inverse(self._forward(pressure) * self._spectrum["zz", 0])
+
+    def tangential(self, traction: np.ndarray, shift_x: int = 0) -> np.ndarray:
+        """u_tau (2, ny, nx) from p_tau (2, ny, nx); shift_x = 1 gives it one element ahead (u' of Eq. 3)."""
+        spectrum = self._forward(traction)
+        _combine(spectrum, *(self._spectrum[c, shift_x] for c in ("xx", "xy", "yy")))
+        return self._inverse(spectrum)
+
+
+@njit(cache=True)
+def _combine(spectrum, kxx, kxy, kyy):
+    """(P_x, P_y) -> (K_xx P_x + K_xy P_y, K_xy P_x + K_yy P_y) in place, per wavenumber."""
+    _, my, mx = spectrum.shape
+    for i in range(my):
+        for j in range(mx):
+            px = spectrum[0, i, j]
+            py = spectrum[1, i, j]
+            spectrum[0, i, j] = kxx[i, j] * px + kxy[i, j] * py
+            spectrum[1, i, j] = kxy[i, j] * px + kyy[i, j] * py
