@@ -30,25 +30,44 @@ def _cyclic_kernel(kernel: np.ndarray, ny: int, nx: int, shift_x: int, period: t
 
 
 class InfluenceFFT:
-    """Normal and tangential displacement differences [m] from tractions [Pa] on the whole grid."""
+    """Normal and tangential displacement differences [m] from tractions [Pa] on the whole grid, or on
+    a window of it (a block of ny x nx elements: the same products for tractions inside the window)."""
 
-    def __init__(self, kernels: InfluenceKernels):
+    def __init__(self, kernels: InfluenceKernels, window: tuple[int, int] | None = None):
         g = kernels.grid
         self.grid = g
-        self.shape = g.shape
-        self.period = (fft.next_fast_len(2 * g.ny - 1, real=True), fft.next_fast_len(2 * g.nx - 1, real=True))
+        self._kernels = kernels
+        ny, nx = window or g.shape
+        self.shape = (ny, nx)
+        self.period = (fft.next_fast_len(2 * ny - 1, real=True), fft.next_fast_len(2 * nx - 1, real=True))
         spectrum = {}
         for shift in (0, 1):
             for name in ("zz", "xx", "xy", "yy"):
                 if name == "zz" and shift:
                     continue
-                cyclic = _cyclic_kernel(getattr(kernels, name), g.ny, g.nx, shift, self.period)
-                spectrum[name, shift] = fft.rfft2(cyclic)
+                # the window's kernel: offsets |oy| <= ny - 1, -nx <= ox <= nx of the grid's
+                kernel = getattr(kernels, name)[g.ny - ny:g.ny + ny - 1, g.nx - nx:g.nx + nx + 1]
+                spectrum[name, shift] = fft.rfft2(_cyclic_kernel(kernel, ny, nx, shift, self.period))
         self._spectrum = spectrum
+        self._windows: dict[tuple[int, int], InfluenceFFT] = {}
         #: the coefficient of an element on itself: A_xx(0, 0), A_yy(0, 0) (A_xy(0, 0) = 0 by symmetry)
         self.self_xx = float(kernels.xx[g.ny - 1, g.nx])
         self.self_yy = float(kernels.yy[g.ny - 1, g.nx])
         self.self_zz = float(kernels.zz[g.ny - 1, g.nx])
+
+    #: windows whose spectra are kept (over roughness the contact's extent varies from step to step)
+    kept_windows = 64
+
+    def window(self, shape: tuple[int, int]) -> "InfluenceFFT":
+        """The products for tractions within a block of `shape` elements of the grid (cached): a contact
+        that covers part of the grid needs transforms of its own extent only."""
+        if tuple(shape) == self.shape:
+            return self
+        products = self._windows.pop(tuple(shape), None) or InfluenceFFT(self._kernels, tuple(shape))
+        self._windows[tuple(shape)] = products
+        if len(self._windows) > self.kept_windows:
+            self._windows.pop(next(iter(self._windows)))
+        return products
 
     def _forward(self, field: np.ndarray) -> np.ndarray:
         """The spectrum of the field zero-padded to the period: the transform along x runs over the
