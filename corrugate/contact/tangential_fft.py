@@ -60,6 +60,59 @@ def _element_solutions(s, p, bound, dxx, dyy, newton_iterations):
     return q, stick, largest, scale, failures
 
 
+@njit(cache=True)
+def _residual_size(r_v, r_w, dxx, dyy, angle_diagonal, bound):
+    """The largest traction change a residual of the Newton system stands for: |r|/D on the stick
+    tractions, g |r| / H_phiphi on the angles."""
+    ny, nx = bound.shape
+    size = 0.0
+    for y in range(ny):
+        for x in range(nx):
+            size = max(size, abs(r_v[0, y, x]) / dxx, abs(r_v[1, y, x]) / dyy,
+                       abs(r_w[y, x]) * bound[y, x] / angle_diagonal[y, x])
+    return size
+
+
+@njit(cache=True)
+def _cg_iteration(u, d_v, d_w, v, w, r_v, r_w, on_stick, tangent, curvature, dxx, dyy, angle_diagonal, bound,
+                  rz, product_input):
+    """One preconditioned CG iteration of the Newton system, given u = A (d_v + tangent d_w): the
+    Hessian's product h is u on the stick tractions and tangent . u + curvature d_w on the angles.
+    Updates v, w, the residual and the direction in place, writes the next product's input and returns
+    (r z, the residual's size)."""
+    ny, nx = bound.shape
+    dh = 0.0
+    for y in range(ny):
+        for x in range(nx):
+            s = on_stick[y, x]
+            dh += s * (d_v[0, y, x] * u[0, y, x] + d_v[1, y, x] * u[1, y, x])
+            dh += d_w[y, x] * (tangent[0, y, x] * u[0, y, x] + tangent[1, y, x] * u[1, y, x]
+                               + curvature[y, x] * d_w[y, x])
+    alpha = rz / dh
+    rz_new = 0.0
+    for y in range(ny):
+        for x in range(nx):
+            s = on_stick[y, x]
+            v[0, y, x] += alpha * d_v[0, y, x]
+            v[1, y, x] += alpha * d_v[1, y, x]
+            w[y, x] += alpha * d_w[y, x]
+            r_v[0, y, x] -= alpha * s * u[0, y, x]
+            r_v[1, y, x] -= alpha * s * u[1, y, x]
+            r_w[y, x] -= alpha * (tangent[0, y, x] * u[0, y, x] + tangent[1, y, x] * u[1, y, x]
+                                  + curvature[y, x] * d_w[y, x])
+            rz_new += (r_v[0, y, x] * r_v[0, y, x] / dxx + r_v[1, y, x] * r_v[1, y, x] / dyy
+                       + r_w[y, x] * r_w[y, x] / angle_diagonal[y, x])
+    beta = rz_new / rz
+    for y in range(ny):
+        for x in range(nx):
+            d_v[0, y, x] = r_v[0, y, x] / dxx + beta * d_v[0, y, x]
+            d_v[1, y, x] = r_v[1, y, x] / dyy + beta * d_v[1, y, x]
+            d_w[y, x] = r_w[y, x] / angle_diagonal[y, x] + beta * d_w[y, x]
+            product_input[0, y, x] = d_v[0, y, x] + tangent[0, y, x] * d_w[y, x]
+            product_input[1, y, x] = d_v[1, y, x] + tangent[1, y, x] * d_w[y, x]
+    return rz_new, _residual_size(r_v, r_w, dxx, dyy, angle_diagonal, bound)
+
+
 def _clipped(traction: np.ndarray, bound: np.ndarray) -> np.ndarray:
     """The traction scaled back onto |p| <= bound where it exceeds it, zero outside the contact."""
     magnitude = np.hypot(traction[0], traction[1])
@@ -112,41 +165,24 @@ class FFTTangentialSolver:
         Returns the stick tractions' step (2, ny, nx), the angles' step (ny, nx) and the iterations."""
         dxx, dyy = self.influence.self_xx, self.influence.self_yy
         tx, ty = -unit[1], unit[0]
-        diagonal_stick = np.stack([np.full(bound.shape, dxx), np.full(bound.shape, dyy)])
-        diagonal_angle = np.where(sliding, bound**2 * (tx * tx * dxx + ty * ty * dyy) + curvature, 1.0)
-        on_stick = stick.astype(float)
         tangent = np.stack([tx, ty]) * (bound * sliding)  # d p_J / d phi_J on the sliding elements
-
-        def hessian(v, w):
-            u = self._products.tangential(v + tangent * w)
-            return u * on_stick, tangent[0] * u[0] + tangent[1] * u[1] + curvature * w
-
+        angle_diagonal = np.where(sliding, bound**2 * (tx * tx * dxx + ty * ty * dyy) + curvature, 1.0)
+        on_stick = stick.astype(float)
         r_v = -slip * on_stick
         r_w = -(tangent[0] * slip[0] + tangent[1] * slip[1])
-        # a residual's size as the traction change it would make
-        def size(rv, rw):
-            return max(float(np.abs(rv / diagonal_stick).max()),
-                       float(np.abs(rw * bound / diagonal_angle).max()))
-        target = max(tolerance, forcing * size(r_v, r_w))
-        v = np.zeros_like(slip)
-        w = np.zeros_like(bound)
-        z_v, z_w = r_v / diagonal_stick, r_w / diagonal_angle
-        d_v, d_w = z_v.copy(), z_w.copy()
-        rz = float(np.vdot(r_v, z_v) + np.vdot(r_w, z_w))
+        v, w = np.zeros_like(slip), np.zeros_like(bound)
+        d_v = np.stack([r_v[0] / dxx, r_v[1] / dyy])
+        d_w = r_w / angle_diagonal
+        rz = float(np.vdot(r_v, d_v) + np.vdot(r_w, d_w))
+        size = _residual_size(r_v, r_w, dxx, dyy, angle_diagonal, bound)
+        target = max(tolerance, forcing * size)
+        product_input = d_v + tangent * d_w
         for iteration in range(self.max_cg_iterations):
-            if not size(r_v, r_w) > target:
+            if not size > target:
                 return v, w, iteration
-            h_v, h_w = hessian(d_v, d_w)
-            alpha = rz / float(np.vdot(d_v, h_v) + np.vdot(d_w, h_w))
-            v += alpha * d_v
-            w += alpha * d_w
-            r_v -= alpha * h_v
-            r_w -= alpha * h_w
-            z_v, z_w = r_v / diagonal_stick, r_w / diagonal_angle
-            rz_new = float(np.vdot(r_v, z_v) + np.vdot(r_w, z_w))
-            d_v = z_v + (rz_new / rz) * d_v
-            d_w = z_w + (rz_new / rz) * d_w
-            rz = rz_new
+            u = self._products.tangential(product_input)
+            rz, size = _cg_iteration(u, d_v, d_w, v, w, r_v, r_w, on_stick, tangent, curvature, dxx, dyy,
+                                     angle_diagonal, bound, rz, product_input)
         raise SolverDidNotConverge(
             f"tangential Newton step: conjugate gradients did not converge in {self.max_cg_iterations} iterations")
 
