@@ -243,10 +243,8 @@ paper-full: $(FULL)/numbers.json $(PAPER)/numbers.json
 	@echo "wrote $(FULL)/comparison.md"
 
 # docs/contact.md's grid convergence (issue 10): frictional power and work on 21, 42 and 84 elements
-# over the paper's patch, with Richardson estimates; steady rolling on 21 and 42 only (on 84 its fixed
-# point takes about a thousand steps of a second each). About 50 min on the loaded 2-core machine.
+# over the paper's patch (84 x 84 on the FFT path of the fast solver), with Richardson estimates.
 .PHONY: grid-convergence
 grid-convergence: | $(BIN)/corrugate $(CHECKS)
-	$(BIN)/python -m corrugate.grid_convergence --elements 21 42 --cases steady -o $(CHECKS)/grid_convergence_steady.json
-	$(BIN)/python -m corrugate.grid_convergence --cases start_up rough passage -o $(CHECKS)/grid_convergence.json
-	@echo "wrote $(CHECKS)/grid_convergence_steady.json $(CHECKS)/grid_convergence.json"
+	$(BIN)/python -m corrugate.grid_convergence -o $(CHECKS)/grid_convergence.json
+	@echo "wrote $(CHECKS)/grid_convergence.json"
