@@ -122,8 +122,9 @@ def test_cattaneo_mindlin_shift_on_81_by_81():
 
 
 def test_fine_grid_memory_is_linear():
-    """Building the 81 x 81 solver and rolling two steps allocates at most 60 MB at the peak (traced by
-    tracemalloc): the dense normal matrix alone would be 344 MB and the tangential one 1.4 GB."""
+    """Building the 81 x 81 solver and rolling two steps allocates at most 20 MB at the peak (traced by
+    tracemalloc; measured 6.3 MB, and 75 MB for the dense path on 41 x 41): the dense normal matrix
+    alone would be 344 MB on 81 x 81 and the tangential one 1.4 GB."""
     grid = paper_grid(81)
     tracemalloc.start()
     try:
@@ -131,4 +132,4 @@ def test_fine_grid_memory_is_linear():
         peak = tracemalloc.get_traced_memory()[1]
     finally:
         tracemalloc.stop()
-    assert peak <= 60e6, f"{peak / 1e6:.0f} MB"
+    assert peak <= 20e6, f"{peak / 1e6:.0f} MB"

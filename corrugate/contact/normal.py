@@ -122,24 +122,31 @@ def polonsky_keer(A, h: np.ndarray, force: float, area: float, grid: ContactGrid
         p = np.full(n, force / (area * n))
     t = np.zeros(n)
     delta, g_norm_old = 0.0, 1.0
-    for _ in range(max_iterations):
-        gap = apply(p) + h
+    displacement = None  # A p, carried from one iteration to the next while no element is clipped
+    for iteration in range(max_iterations):
+        if displacement is None or iteration % 50 == 0:  # afresh now and then, against rounding drift
+            displacement = apply(p)
+        gap = displacement + h
         contact = p > 0.0
         gap -= gap[contact].mean()
         g_norm = float(np.sum(gap[contact] ** 2))
         t = np.where(contact, gap + delta * (g_norm / g_norm_old) * t, 0.0)
         g_norm_old = g_norm
-        r = apply(t)
-        r -= r[contact].mean()
+        t_displacement = apply(t)
+        r = t_displacement - t_displacement[contact].mean()
         denom = float(np.dot(r[contact], t[contact]))
         tau = float(np.dot(gap[contact], t[contact]) / denom) if denom != 0.0 else 0.0
         p_old = p.copy()
         p = p - tau * t
-        p[p < 0.0] = 0.0
+        clipped = p < 0.0
+        p[clipped] = 0.0
         overlap = (p == 0.0) & (gap < 0.0)
         delta = 0.0 if overlap.any() else 1.0
         p[overlap] -= tau * gap[overlap]
-        p *= force / (area * p.sum())
+        scale = force / (area * p.sum())
+        p *= scale
+        # A p by linearity (one product per iteration instead of two) unless elements were clipped or added
+        displacement = None if clipped.any() or overlap.any() else scale * (displacement - tau * t_displacement)
         if np.abs(p - p_old).sum() <= rtol * np.abs(p).sum():
             break
     else:
