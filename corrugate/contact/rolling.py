@@ -83,6 +83,11 @@ class TransientRolling:
         self.traction: np.ndarray | None = None
         self._rigid_slip = creepage.rigid_slip(self.grid, step_length_m)
 
+    def reset(self) -> None:
+        """Start afresh from zero traction: forget the tangential state and the solver's warm starts."""
+        self.traction = None
+        self.solver.reset()
+
     def _rigid_slip_for(self, creepage: Creepage | None) -> np.ndarray:
         return self._rigid_slip if creepage is None else creepage.rigid_slip(self.grid, self.step_length)
 
