@@ -16,7 +16,9 @@ paper's Sec. 4 set-up: wheel 1, creepages of Eq. 2, the static load times cos(de
   0.8 mm cells and held constant within each), from steady rolling: the frictional work [J] and the
   work laid on each 0.8 mm rail cell of the stretch [J/m^2];
 - passage: one passage of the Sec. 4.1 case (81.92 mm) over 0.3 m, the rail cells following the
-  element: the change of the peak-to-trough depth and the mean wear.
+  element: the change of the peak-to-trough depth, of the amplitude of the 81.92 mm component (the
+  least-squares fit of growth.wavelength_component over the interior, which reads every cell instead
+  of the peak and trough cells alone) and the mean wear.
 
 Richardson: with errors e_h = C h^p, three grids of ratio 2 give the observed order
 p = log2((Q_h - Q_h/2) / (Q_h/2 - Q_h/4)) and Q = Q_h/4 + (Q_h/4 - Q_h/2) / (2^p - 1); for fields the
@@ -37,6 +39,7 @@ from .irregularities import roughness
 from .wear import RailWork
 
 PATCH_M = 16.8e-3
+SEC4_1_WAVELENGTH_M = 0.08192
 PAPER_ELEMENTS = 21
 ROLLED_M = 24e-3
 
@@ -139,7 +142,7 @@ QUANTITIES = {
     "steady": {"frictional_power_W": richardson, "work_density_J_per_m2": field_convergence},
     "start_up": {"frictional_work_J": richardson},
     "rough": {"frictional_work_J": richardson, "rail_work_J_per_m2": field_convergence},
-    "passage": {"depth_change_m": richardson, "mean_wear_m": richardson},
+    "passage": {"depth_change_m": richardson, "amplitude_change_m": richardson, "mean_wear_m": richardson},
 }
 
 
@@ -149,6 +152,7 @@ def sec4_1_passage(n: int) -> dict:
     peak-to-trough depth [m] and the mean wear [m] on the centre line over the interior."""
     from .analysis import mean_wear_m, peak_to_trough_m
     from .config import scenario_from_dict
+    from .growth import interior_line, wavelength_component
     from .passage import run_passage
     from .simulation import prepare
 
@@ -157,12 +161,17 @@ def sec4_1_passage(n: int) -> dict:
         "name": f"sec4_1_{n}", "rail": {"analysed_length_m": 0.3},
         "contact": {"elements_x": n, "elements_y": n, "element_length_m": dx, "element_width_m": dx},
         "dynamics": {"parameter_set": "jin2005_fig5"},
-        "irregularities": [{"kind": "periodic", "wavelength_m": 0.08192, "width_m": 0.028, "amplitude_m": 0.0005e-3}],
+        "irregularities": [{"kind": "periodic", "wavelength_m": SEC4_1_WAVELENGTH_M, "width_m": 0.028, "amplitude_m": 0.0005e-3}],
     })
     prepared = prepare(scenario)
     surface = prepared.initial_surface
     wear = run_passage(prepared.setup, surface, prepared.speeds[0]).wear_m
+
+    def amplitude(profile):
+        return abs(wavelength_component(*interior_line(profile, prepared.x, n), SEC4_1_WAVELENGTH_M))
+
     return {"depth_change_m": peak_to_trough_m(surface + wear, n) - peak_to_trough_m(surface, n),
+            "amplitude_change_m": amplitude(surface + wear) - amplitude(surface),
             "mean_wear_m": mean_wear_m(wear, n)}
 
 

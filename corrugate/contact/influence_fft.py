@@ -11,6 +11,8 @@ for large grids (Vollebregt, CONTACT user guide, "FFT-based matrix-vector produc
 
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
 from numba import njit
 from scipy import fft
@@ -54,6 +56,27 @@ class InfluenceFFT:
         self.self_xx = float(kernels.xx[g.ny - 1, g.nx])
         self.self_yy = float(kernels.yy[g.ny - 1, g.nx])
         self.self_zz = float(kernels.zz[g.ny - 1, g.nx])
+
+    @cached_property
+    def inverse_stencils(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """3 x 3 stencils of the inverses of A_xx and A_yy (from the inverse of the 2 x 2 symbol per
+        wavenumber, the xy coupling left out): a local approximate inverse of the tangential influence
+        operator, used to precondition conjugate gradients (its inverse kernel decays fast, so the
+        nearest neighbours carry most of it). None unless both stencils' symbols are positive."""
+        kxx, kxy, kyy = (self._spectrum[c, 0].real for c in ("xx", "xy", "yy"))
+        det = kxx * kyy - kxy**2
+        my, mx = self.period
+        near = np.arange(-1, 2)
+        stencils = []
+        for numerator in (kyy, kxx):
+            kernel = fft.irfft2(numerator / det, s=self.period)
+            stencils.append(np.ascontiguousarray(kernel[np.ix_(near % my, near % mx)]))
+        # the stencils are even in x and in y: their symbol is sum c[i, j] cos(k_y i) cos(k_x j)
+        cosines = np.cos(np.multiply.outer(np.linspace(0.0, np.pi, 33), near))
+        for stencil in stencils:
+            if not np.einsum("ij,ai,bj->ab", stencil, cosines, cosines).min() > 0.0:
+                return None
+        return stencils[0], stencils[1]
 
     #: windows whose spectra are kept (over roughness the contact's extent varies from step to step)
     kept_windows = 64
