@@ -4,6 +4,7 @@ smooth rail under a constant load."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 import corrugate
 from corrugate.analysis import interior_slice
@@ -32,26 +33,31 @@ def _run(tmp_path, name, data):
     return scenario, results
 
 
-def test_wear_of_a_passage_is_eq8_from_the_steady_tractions_and_slips(tmp_path):
+@pytest.mark.parametrize("elements", [21, 43])
+def test_wear_of_a_passage_is_eq8_from_the_steady_tractions_and_slips(tmp_path, elements):
     """A smooth rail under the constant rig load (Eq. 18, zero amplitude): every step is the steady
-    rolling state, so each interior cell (passed by all 21 elements of its row) wears
+    rolling state, so each interior cell (passed by all elements of its row) wears
     Cw/rho x scale x sum over the row of |S . p| (Eqs. 8, 10), computed here with numpy from the
     tractions and slips of one steady-rolling solution, not by the passage's wear bookkeeping (the
     work against the creep forces is tests/test_contact_energy.py). Tolerance 1e-5 relative: the
     transient steps are solved to 1e-6 of max |p_tau|, the steady start to 1e-7 (measured 5e-7);
-    a lost or doubled element or step would be 5 % or more."""
+    a lost or doubled element or step would be 5 % or more. On 43 x 43 elements over the same patch
+    the passage runs on the fast solver's FFT path (the rail cells follow the 0.39 mm element)."""
     import math
 
     from corrugate.config import PAPER_CONTACT_ANGLE_DEG, PAPER_CREEPAGES, PAPER_STATIC_WHEEL_LOAD_N
     from corrugate.contact import ContactGrid, Creepage, Material, TransientRolling, make_solver, quadratic_gap
 
     scale = 20.0
+    element_m = 21 * 0.8e-3 / elements
     scenario, r = _run(tmp_path, "eq8", {
         "rail": {"analysed_length_m": 0.048, "run_in_length_m": 0.0},
         "wear": {"scale": scale},
         "dynamics": {"model": "prescribed", "prescribed_load": {"amplitude_ratio": 0.0}},
+        "contact": {"elements_x": elements, "elements_y": elements, "element_length_m": element_m,
+                    "element_width_m": element_m},
     })
-    grid = ContactGrid(21, 21, 0.8e-3, 0.8e-3)
+    grid = ContactGrid(elements, elements, element_m, element_m)
     paper = PAPER_CREEPAGES[1]
     creepage = Creepage(paper["longitudinal"], paper["lateral"], paper["spin_per_m"])
     solver = make_solver("fast", grid, Material(7.8125e10, 0.3), friction=0.3)
@@ -61,7 +67,7 @@ def test_wear_of_a_passage_is_eq8_from_the_steady_tractions_and_slips(tmp_path):
     eq8 = np.abs(np.sum(steady.slip * steady.traction, axis=0))  # (ny, nx) [J/m^2] per step
     expected_row = CW / RHO * scale * eq8.sum(axis=1)
 
-    wear = r["wear_depth_m"][0][:, interior_slice(r["wear_depth_m"].shape[2], 21)]
+    wear = r["wear_depth_m"][0][:, interior_slice(r["wear_depth_m"].shape[2], elements)]
     worn = expected_row > 0
     assert worn.sum() >= 10, "the contact is several elements wide"
     relative = np.abs(wear[worn] - expected_row[worn, None]) / expected_row[worn, None]
