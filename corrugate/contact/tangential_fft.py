@@ -162,8 +162,6 @@ class FFTTangentialSolver:
         self.max_outer_iterations = max_outer_iterations
         self.max_cg_iterations = max_cg_iterations
         self.newton_iterations = NEWTON_ITERATIONS
-        self.cg_iterations = 0  # conjugate-gradient iterations of the last step (for benchmarks)
-        self.outer_iterations = 0
         self._last: tuple[np.ndarray, np.ndarray] | None = None  # the last traction returned, its stick
         self._products = influence  # those of the current step's window (the contact's bounding box)
 
@@ -195,7 +193,7 @@ class FFTTangentialSolver:
         on the sliding ones. The gradient is S_J on the stick elements and g_J t_J . S_J on the sliding
         ones (t_J the unit tangent of the circle); the Hessian is A over the stick tractions, g t A t g
         between angles, plus g_J (-e_J . S_J) (here `curvature`, kept positive) on the angles' diagonal.
-        Returns the stick tractions' step (2, ny, nx), the angles' step (ny, nx) and the iterations."""
+        Returns the stick tractions' step (2, ny, nx) and the angles' step (ny, nx)."""
         dxx, dyy = self.influence.self_xx, self.influence.self_yy
         tx, ty = -unit[1], unit[0]
         tangent = np.stack([tx, ty]) * (bound * sliding)  # d p_J / d phi_J on the sliding elements
@@ -213,9 +211,9 @@ class FFTTangentialSolver:
         size = _residual_size(r_v, r_w, dxx, dyy, angle_diagonal, bound)
         target = max(tolerance, forcing * size)
         product_input = d_v + tangent * d_w
-        for iteration in range(self.max_cg_iterations):
+        for _ in range(self.max_cg_iterations):
             if not size > target:
-                return v, w, iteration
+                return v, w
             u = self._products.tangential(product_input)
             rz, size = _cg_iteration(u, d_v, d_w, v, w, r_v, r_w, z_v, z_w, on_stick, tangent, curvature,
                                      *stencils, angle_diagonal, dxx, dyy, bound, rz, product_input)
@@ -274,7 +272,6 @@ class FFTTangentialSolver:
         safe_bound = np.where(contact, bound, 1.0)
         carried = last_stick is not None
         gradient_step = 1.0 / max(dxx, dyy)  # the element's own scale: the largest step worth trying
-        self.cg_iterations = 0
         for outer in range(self.max_outer_iterations):
             own, own_stick, change, scale, failures = _element_solutions(slip, traction, bound, dxx, dyy,
                                                                          self.newton_iterations)
@@ -288,7 +285,6 @@ class FFTTangentialSolver:
                         raise SolverDidNotConverge(
                             f"tangential element solve: Newton did not converge in {self.newton_iterations} "
                             f"iterations on {failures} slipping element(s)")
-                    self.outer_iterations = outer
                     return traction, np.where(own_stick, 0.0, slip), own_stick
             if outer == 0 and carried:
                 # the warm start is the last step's traction, not yet in balance with this step's slip; the
@@ -308,9 +304,7 @@ class FFTTangentialSolver:
             curvature = curvature * sliding
             tolerance = 0.1 * self.relative_tolerance * scale
             forcing = min(1e-2, change / scale)  # Eisenstat-Walker: solve the Newton step as well as it pays
-            v, w, iterations = self._newton_direction(slip, stick, sliding, unit, bound, curvature, tolerance,
-                                                      forcing)
-            self.cg_iterations += iterations
+            v, w = self._newton_direction(slip, stick, sliding, unit, bound, curvature, tolerance, forcing)
             angle = np.arctan2(unit[1], unit[0])
             for _ in range(8):
                 trial = traction + v
