@@ -57,26 +57,32 @@ class InfluenceFFT:
         self.self_yy = float(kernels.yy[g.ny - 1, g.nx])
         self.self_zz = float(kernels.zz[g.ny - 1, g.nx])
 
+    def _inverse_stencil(self, inverse_symbol: np.ndarray) -> np.ndarray | None:
+        """The 3 x 3 centre of the kernel whose spectrum is inverse_symbol, or None unless the
+        stencil's own symbol is positive (it must precondition conjugate gradients: positive definite).
+        The kernels are even in x and in y, so that symbol is sum c[i, j] cos(k_y i) cos(k_x j)."""
+        my, mx = self.period
+        near = np.arange(-1, 2)
+        kernel = fft.irfft2(inverse_symbol, s=self.period)
+        stencil = np.ascontiguousarray(kernel[np.ix_(near % my, near % mx)])
+        cosines = np.cos(np.multiply.outer(np.linspace(0.0, np.pi, 33), near))
+        return stencil if np.einsum("ij,ai,bj->ab", stencil, cosines, cosines).min() > 0.0 else None
+
     @cached_property
     def inverse_stencils(self) -> tuple[np.ndarray, np.ndarray] | None:
         """3 x 3 stencils of the inverses of A_xx and A_yy (from the inverse of the 2 x 2 symbol per
         wavenumber, the xy coupling left out): a local approximate inverse of the tangential influence
         operator, used to precondition conjugate gradients (its inverse kernel decays fast, so the
-        nearest neighbours carry most of it). None unless both stencils' symbols are positive."""
+        nearest neighbours carry most of it). None unless both are positive definite."""
         kxx, kxy, kyy = (self._spectrum[c, 0].real for c in ("xx", "xy", "yy"))
         det = kxx * kyy - kxy**2
-        my, mx = self.period
-        near = np.arange(-1, 2)
-        stencils = []
-        for numerator in (kyy, kxx):
-            kernel = fft.irfft2(numerator / det, s=self.period)
-            stencils.append(np.ascontiguousarray(kernel[np.ix_(near % my, near % mx)]))
-        # the stencils are even in x and in y: their symbol is sum c[i, j] cos(k_y i) cos(k_x j)
-        cosines = np.cos(np.multiply.outer(np.linspace(0.0, np.pi, 33), near))
-        for stencil in stencils:
-            if not np.einsum("ij,ai,bj->ab", stencil, cosines, cosines).min() > 0.0:
-                return None
-        return stencils[0], stencils[1]
+        stencils = (self._inverse_stencil(kyy / det), self._inverse_stencil(kxx / det))
+        return None if any(s is None for s in stencils) else stencils
+
+    @cached_property
+    def normal_inverse_stencil(self) -> np.ndarray | None:
+        """The 3 x 3 stencil of the inverse of A_zz, as inverse_stencils for the normal problem."""
+        return self._inverse_stencil(1.0 / self._spectrum["zz", 0].real)
 
     #: windows whose spectra are kept (over roughness the contact's extent varies from step to step)
     kept_windows = 64

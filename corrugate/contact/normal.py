@@ -109,11 +109,14 @@ class ActiveSetNormalSolver:
 
 def polonsky_keer(A, h: np.ndarray, force: float, area: float, grid: ContactGrid,
                   rtol: float = 1e-13, max_iterations: int = 10000,
-                  initial: np.ndarray | None = None) -> NormalSolution:
+                  initial: np.ndarray | None = None, precondition=None) -> NormalSolution:
     """Bound-constrained conjugate gradients for the normal problem (Polonsky & Keer 1999).
 
     A is the dense influence matrix or a function giving A p for a flat p (influence_fft). The start
-    is a uniform pressure, or `initial` (a previous solution, rescaled to the force) where given."""
+    is a uniform pressure, or `initial` (a previous solution, rescaled to the force) where given.
+    `precondition(residual, contact)`, where given, is a symmetric positive definite approximation of
+    A^-1 on the contact elements (Vollebregt's preconditioned BCCG, J. Optim. Theory Appl. 162 (2014)
+    931); its result is projected onto zero total force like the residual."""
     n = h.size
     apply = A.__matmul__ if isinstance(A, np.ndarray) else A
     if initial is not None and initial.sum() > 0.0:
@@ -129,8 +132,13 @@ def polonsky_keer(A, h: np.ndarray, force: float, area: float, grid: ContactGrid
         gap = displacement + h
         contact = p > 0.0
         gap -= gap[contact].mean()
-        g_norm = float(np.sum(gap[contact] ** 2))
-        t = np.where(contact, gap + delta * (g_norm / g_norm_old) * t, 0.0)
+        if precondition is None:
+            z = gap
+        else:
+            z = precondition(gap, contact)
+            z[contact] -= z[contact].mean()
+        g_norm = float(np.dot(gap[contact], z[contact]))
+        t = np.where(contact, z + delta * (g_norm / g_norm_old) * t, 0.0)
         g_norm_old = g_norm
         t_displacement = apply(t)
         r = t_displacement - t_displacement[contact].mean()

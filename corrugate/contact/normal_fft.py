@@ -4,17 +4,42 @@ gradients with FFT products, warm-started from the last solution.
 The active-set solvers (normal.py, normal_update.py) factor the dense A_CC of the contact set, which
 grows as N^2 in memory; here every product A p is an FFT convolution (influence_fft.py), so memory is
 linear in N and a solve costs a few dozen products. A rolling contact changes little from one step to
-the next, so the last pressure is the start of the next solve.
+the next, so the last pressure is the start of the next solve, and the conjugate gradients are
+preconditioned by a 3 x 3 stencil of the inverse influence operator (influence_fft).
 """
 
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from .grid import ContactGrid
 from .influence_fft import InfluenceFFT
 from .normal import polonsky_keer, unloaded_solution
 from .solution import NormalSolution
+
+
+@njit(cache=True)
+def _masked_stencil(field, mask, stencil):
+    """The 3 x 3 stencil applied to the field on the mask, the result kept on the mask (so that the
+    operator restricted to the contact stays symmetric positive definite)."""
+    ny, nx = field.shape
+    out = np.zeros((ny, nx))
+    for y in range(ny):
+        for x in range(nx):
+            if not mask[y, x]:
+                continue
+            total = 0.0
+            for i in range(3):
+                yy = y + i - 1
+                if yy < 0 or yy >= ny:
+                    continue
+                for j in range(3):
+                    xx = x + j - 1
+                    if 0 <= xx < nx and mask[yy, xx]:
+                        total += stencil[i, j] * field[yy, xx]
+            out[y, x] = total
+    return out
 
 
 class FFTNormalSolver:
@@ -26,6 +51,9 @@ class FFTNormalSolver:
         self.influence = influence
         self.relative_tolerance = relative_tolerance  # of sum |p|, the change of a CG step (polonsky_keer)
         self._last: np.ndarray | None = None
+        #: the local inverse of A_zz that preconditions the conjugate gradients: over the Sec. 4.2 roughness
+        #: on 84 x 84, 39 instead of 103 iterations per step, the same pressures to 3e-13 (measured)
+        self._stencil = influence.normal_inverse_stencil
 
     def reset(self) -> None:
         """Start the next solve from a uniform pressure, as the first one."""
@@ -34,12 +62,17 @@ class FFTNormalSolver:
     def _apply(self, p: np.ndarray) -> np.ndarray:
         return self.influence.normal(p.reshape(self.grid.shape)).reshape(-1)
 
+    def _precondition(self, residual: np.ndarray, contact: np.ndarray) -> np.ndarray:
+        shape = self.grid.shape
+        return _masked_stencil(residual.reshape(shape), contact.reshape(shape), self._stencil).reshape(-1)
+
     def solve(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
         h = np.asarray(gap, dtype=float).reshape(-1)
         if normal_force <= 0.0:
             self._last = None
             return unloaded_solution(h, self.grid)
         solution = polonsky_keer(self._apply, h, normal_force, self.area, self.grid,
-                                 rtol=self.relative_tolerance, initial=self._last)
+                                 rtol=self.relative_tolerance, initial=self._last,
+                                 precondition=None if self._stencil is None else self._precondition)
         self._last = solution.pressure
         return solution
