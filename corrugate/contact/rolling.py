@@ -17,7 +17,7 @@ import numpy as np
 from threadpoolctl import ThreadpoolController
 
 from .grid import ContactGrid, Creepage
-from .solution import forces, frictional_work_density
+from .solution import work_and_forces
 from .solver import ContactSolver
 
 
@@ -92,16 +92,16 @@ class TransientRolling:
         return self._rigid_slip if creepage is None else creepage.rigid_slip(self.grid, self.step_length)
 
     def _record(self, normal, tangential) -> RollingStep:
-        work = frictional_work_density(tangential.traction, tangential.slip)
+        work, resultants, work_sum = work_and_forces(self.grid, normal.pressure, tangential.traction, tangential.slip)
         return RollingStep(
             pressure=normal.pressure,
             traction=tangential.traction,
             slip=tangential.slip,
             stick=tangential.stick,
             approach_m=normal.approach,
-            forces=forces(self.grid, normal.pressure, tangential.traction),
+            forces=resultants,
             frictional_work_density=work,
-            frictional_power_W=float(work.sum() * self.grid.element_area / self.time_step),
+            frictional_power_W=float(work_sum * self.grid.element_area / self.time_step),
         )
 
     def start_steady(self, gap_m: np.ndarray, normal_force_N: float, creepage: Creepage | None = None) -> RollingStep:

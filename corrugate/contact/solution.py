@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from ..errors import InputError
 from .grid import ContactGrid
@@ -64,3 +65,30 @@ def forces(grid: ContactGrid, pressure: np.ndarray, traction: np.ndarray) -> dic
 def frictional_work_density(traction: np.ndarray, slip: np.ndarray) -> np.ndarray:
     """|S_J . p_J| of Eq. (8): the frictional work per unit area over one step [J/m^2], shape (ny, nx)."""
     return np.abs(np.einsum("kij,kij->ij", slip, traction))
+
+
+@njit(cache=True)
+def _work_and_resultants(pressure, traction, slip, x, y):
+    """|S . p| per element and the sums of p_3, p_x, p_y, x p_y - y p_x and |S . p|, in one pass."""
+    ny, nx = pressure.shape
+    work = np.empty((ny, nx))
+    fn = fx = fy = mz = total = 0.0
+    for i in range(ny):
+        for j in range(nx):
+            px, py = traction[0, i, j], traction[1, i, j]
+            w = abs(slip[0, i, j] * px + slip[1, i, j] * py)
+            work[i, j] = w
+            total += w
+            fn += pressure[i, j]
+            fx += px
+            fy += py
+            mz += x[j] * py - y[i] * px
+    return work, fn, fx, fy, mz, total
+
+
+def work_and_forces(grid: ContactGrid, pressure: np.ndarray, traction: np.ndarray, slip: np.ndarray):
+    """frictional_work_density, forces and the work summed over the grid [J/m^2 x elements] at once
+    (a rolling step's record: one compiled pass instead of a dozen array operations)."""
+    work, fn, fx, fy, mz, total = _work_and_resultants(pressure, traction, slip, grid.x, grid.y)
+    A0 = grid.element_area
+    return work, {"Fn_N": fn * A0, "Fx_N": fx * A0, "Fy_N": fy * A0, "Mz_Nm": mz * A0}, total

@@ -265,6 +265,35 @@ def _gauss_seidel(B, order, bound, bx, by, px, py, relative_tolerance, max_sweep
     return sx, sy, stick, sweeps, converged, newton_failures
 
 
+@njit(cache=True)
+def _gather(bound_grid, rigid_slip, previous_displacement, iy, ix):
+    """The bound and b = W - u' at the contact elements (iy, ix), in one pass."""
+    n = iy.size
+    bound, bx, by = np.empty(n), np.empty(n), np.empty(n)
+    for a in range(n):
+        y, x = iy[a], ix[a]
+        bound[a] = bound_grid[y, x]
+        bx[a] = rigid_slip[0, y, x] - previous_displacement[0, y, x]
+        by[a] = rigid_slip[1, y, x] - previous_displacement[1, y, x]
+    return bound, bx, by
+
+
+@njit(cache=True)
+def _scatter(iy, ix, px, py, sx, sy, bx, by, stick, traction, slip, stick_grid, displacement):
+    """The elements' traction, slip (zero where they stick), stick flags and displacement difference
+    A p = S - b onto the grid arrays, in one pass."""
+    for a in range(iy.size):
+        y, x = iy[a], ix[a]
+        traction[0, y, x] = px[a]
+        traction[1, y, x] = py[a]
+        if not stick[a]:
+            slip[0, y, x] = sx[a]
+            slip[1, y, x] = sy[a]
+        stick_grid[y, x] = stick[a]
+        displacement[0, y, x] = sx[a] - bx[a]
+        displacement[1, y, x] = sy[a] - by[a]
+
+
 class ContactElements:
     """Elements of a mask ordered leading edge (largest x) first, then by y."""
 
@@ -389,9 +418,7 @@ class GaussSeidelTangentialSolver:
             self._last = None
             return TangentialSolution(traction, slip, stick_grid)
         iy, ix, B, order = self._blocks.for_contact(contact)
-        bound = bound_grid[iy, ix]
-        bx = rigid_slip[0, iy, ix] - previous_displacement[0, iy, ix]
-        by = rigid_slip[1, iy, ix] - previous_displacement[1, iy, ix]
+        bound, bx, by = _gather(bound_grid, rigid_slip, previous_displacement, iy, ix)
         last = self._last
         carried = last is not None and initial_traction is not None and last.traction is initial_traction
         history = [initial_traction] + last.earlier if carried else []
@@ -414,10 +441,7 @@ class GaussSeidelTangentialSolver:
             raise SolverDidNotConverge(
                 f"tangential element solve: Newton did not converge in {self.newton_iterations} iterations "
                 f"on {newton_failures} slipping element(s) in the last Gauss-Seidel sweep")
-        traction[0, iy, ix], traction[1, iy, ix] = px, py
-        slip[0, iy, ix], slip[1, iy, ix] = np.where(stick, 0.0, sx), np.where(stick, 0.0, sy)
-        stick_grid[iy, ix] = stick
         displacement = np.zeros((2,) + g.shape)
-        displacement[0, iy, ix], displacement[1, iy, ix] = sx - bx, sy - by
+        _scatter(iy, ix, px, py, sx, sy, bx, by, stick, traction, slip, stick_grid, displacement)
         self._last = _LastStep(traction, displacement, contact, history[:2])
         return TangentialSolution(traction, slip, stick_grid)
