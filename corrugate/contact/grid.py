@@ -42,15 +42,19 @@ class ContactGrid:
         """A0 of Eq. (3) [m^2]."""
         return self.dx * self.dy
 
-    @property
+    @cached_property
     def x(self) -> np.ndarray:
-        """Element centre coordinates along the rolling direction [m], shape (nx,)."""
-        return (np.arange(self.nx) - (self.nx - 1) / 2.0) * self.dx
+        """Element centre coordinates along the rolling direction [m], shape (nx,), read-only."""
+        x = (np.arange(self.nx) - (self.nx - 1) / 2.0) * self.dx
+        x.flags.writeable = False
+        return x
 
-    @property
+    @cached_property
     def y(self) -> np.ndarray:
-        """Element centre coordinates across the rail [m], shape (ny,)."""
-        return (np.arange(self.ny) - (self.ny - 1) / 2.0) * self.dy
+        """Element centre coordinates across the rail [m], shape (ny,), read-only."""
+        y = (np.arange(self.ny) - (self.ny - 1) / 2.0) * self.dy
+        y.flags.writeable = False
+        return y
 
     def mesh(self) -> tuple[np.ndarray, np.ndarray]:
         """(X, Y) element centres, each of shape (ny, nx)."""
