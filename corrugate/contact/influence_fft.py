@@ -131,3 +131,26 @@ def _combine(spectrum, kxx, kxy, kyy):
             py = spectrum[1, i, j]
             spectrum[0, i, j] = kxx[i, j] * px + kxy[i, j] * py
             spectrum[1, i, j] = kxy[i, j] * px + kyy[i, j] * py
+
+
+@njit(cache=True)
+def masked_stencil(field, mask, stencil, out):
+    """out = the 3 x 3 stencil applied to the field on the mask (nonzero entries), zero off it: the
+    operator restricted to the mask, which stays symmetric positive definite if the stencil is."""
+    ny, nx = field.shape
+    for y in range(ny):
+        for x in range(nx):
+            if mask[y, x] == 0:
+                out[y, x] = 0.0
+                continue
+            total = 0.0
+            for i in range(3):
+                yy = y + i - 1
+                if yy < 0 or yy >= ny:
+                    continue
+                for j in range(3):
+                    xx = x + j - 1
+                    if 0 <= xx < nx and mask[yy, xx] != 0:
+                        total += stencil[i, j] * field[yy, xx]
+            out[y, x] = total
+    return out

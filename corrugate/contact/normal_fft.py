@@ -11,35 +11,11 @@ preconditioned by a 3 x 3 stencil of the inverse influence operator (influence_f
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
 from .grid import ContactGrid
-from .influence_fft import InfluenceFFT
+from .influence_fft import InfluenceFFT, masked_stencil
 from .normal import polonsky_keer, unloaded_solution
 from .solution import NormalSolution
-
-
-@njit(cache=True)
-def _masked_stencil(field, mask, stencil):
-    """The 3 x 3 stencil applied to the field on the mask, the result kept on the mask (so that the
-    operator restricted to the contact stays symmetric positive definite)."""
-    ny, nx = field.shape
-    out = np.zeros((ny, nx))
-    for y in range(ny):
-        for x in range(nx):
-            if not mask[y, x]:
-                continue
-            total = 0.0
-            for i in range(3):
-                yy = y + i - 1
-                if yy < 0 or yy >= ny:
-                    continue
-                for j in range(3):
-                    xx = x + j - 1
-                    if 0 <= xx < nx and mask[yy, xx]:
-                        total += stencil[i, j] * field[yy, xx]
-            out[y, x] = total
-    return out
 
 
 class FFTNormalSolver:
@@ -64,7 +40,8 @@ class FFTNormalSolver:
 
     def _precondition(self, residual: np.ndarray, contact: np.ndarray) -> np.ndarray:
         shape = self.grid.shape
-        return _masked_stencil(residual.reshape(shape), contact.reshape(shape), self._stencil).reshape(-1)
+        out = np.empty(shape)
+        return masked_stencil(residual.reshape(shape), contact.reshape(shape), self._stencil, out).reshape(-1)
 
     def solve(self, gap: np.ndarray, normal_force: float) -> NormalSolution:
         h = np.asarray(gap, dtype=float).reshape(-1)

@@ -27,7 +27,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .influence_fft import InfluenceFFT
+from .influence_fft import InfluenceFFT, masked_stencil
 from .solution import SolverDidNotConverge, TangentialSolution
 from .tangential import NEWTON_ITERATIONS, _slip_element
 
@@ -77,31 +77,14 @@ def _residual_size(r_v, r_w, dxx, dyy, angle_diagonal, bound):
 def _precondition(r_v, r_w, sxx, syy, on_stick, angle_diagonal, z_v, z_w):
     """z = M r: the 3 x 3 inverse stencils on the stick tractions (restricted to the stick elements, so
     M stays symmetric positive definite), the diagonal on the angles. Returns r . z."""
+    masked_stencil(r_v[0], on_stick, sxx, z_v[0])
+    masked_stencil(r_v[1], on_stick, syy, z_v[1])
     ny, nx = angle_diagonal.shape
     rz = 0.0
     for y in range(ny):
         for x in range(nx):
             z_w[y, x] = r_w[y, x] / angle_diagonal[y, x]
-            rz += r_w[y, x] * z_w[y, x]
-            if on_stick[y, x] == 0.0:
-                z_v[0, y, x] = 0.0
-                z_v[1, y, x] = 0.0
-                continue
-            zx = 0.0
-            zy = 0.0
-            for i in range(3):
-                yy = y + i - 1
-                if yy < 0 or yy >= ny:
-                    continue
-                for j in range(3):
-                    xx = x + j - 1
-                    if xx < 0 or xx >= nx:
-                        continue
-                    zx += sxx[i, j] * r_v[0, yy, xx]
-                    zy += syy[i, j] * r_v[1, yy, xx]
-            z_v[0, y, x] = zx
-            z_v[1, y, x] = zy
-            rz += r_v[0, y, x] * zx + r_v[1, y, x] * zy
+            rz += r_w[y, x] * z_w[y, x] + r_v[0, y, x] * z_v[0, y, x] + r_v[1, y, x] * z_v[1, y, x]
     return rz
 
 
