@@ -133,3 +133,17 @@ def test_fine_grid_memory_is_linear():
     finally:
         tracemalloc.stop()
     assert peak <= 20e6, f"{peak / 1e6:.0f} MB"
+
+
+def test_fft_path_settles_on_zero_traction():
+    """Where the exact answer is zero traction (no rigid slip, no previous displacement) but the warm
+    start is not, on unequal elements: the FFT path ends within 1e-12 of f p_max of zero (its relative
+    stop has a floor of 1e-9 of the largest bound, so it cannot chase a vanishing scale; measured 5e-18),
+    like the Gauss-Seidel path (measured 2e-15)."""
+    grid = ContactGrid(15, 11, 0.8e-3, 0.5e-3)
+    X, Y = grid.mesh()
+    pressure = 1e9 * np.sqrt(np.clip(1 - (X / 5e-3) ** 2 - (Y / 2.5e-3) ** 2, 0, None))
+    zero = np.zeros((2,) + grid.shape)
+    for solver in (FFTContactSolver(grid, PAPER_MATERIAL, FRICTION), FastContactSolver(grid, PAPER_MATERIAL, FRICTION)):
+        solution = solver.tangential_step(pressure, zero, zero, 0.1 * np.stack([pressure, pressure]))
+        assert np.abs(solution.traction).max() <= 1e-12 * FRICTION * pressure.max()

@@ -21,8 +21,9 @@ from .influence import InfluenceKernels
 
 
 def _cyclic_kernel(kernel: np.ndarray, ny: int, nx: int, shift_x: int, period: tuple[int, int]) -> np.ndarray:
-    """The kernel K[oy + ny - 1, ox + nx] placed at (oy mod M_y, ox mod M_x) for the offsets a product
-    on the grid uses: oy in [-(ny-1), ny-1], ox + shift_x in [-(nx-1), nx-1] + shift_x."""
+    """The kernel K[oy + ny - 1, ox + nx] of the offsets a product on the grid uses (oy in [-(ny-1),
+    ny-1], ox in [-(nx-1), nx-1] + shift_x) placed at (oy mod M_y, (ox - shift_x) mod M_x): the field
+    element I then takes K(I - J + shift_x) from the loaded element J."""
     my, mx = period
     oy = np.arange(-(ny - 1), ny)
     ox = np.arange(-(nx - 1), nx) + shift_x
@@ -43,7 +44,8 @@ class InfluenceFFT:
         self.shape = (ny, nx)
         self.period = (fft.next_fast_len(2 * ny - 1, real=True), fft.next_fast_len(2 * nx - 1, real=True))
         spectrum = {}
-        for shift in (0, 1):
+        # u' one element ahead (shift 1) is wanted on the whole grid only, never on a window
+        for shift in ((0, 1) if window is None else (0,)):
             for name in ("zz", "xx", "xy", "yy"):
                 if name == "zz" and shift:
                     continue
@@ -84,8 +86,9 @@ class InfluenceFFT:
         """The 3 x 3 stencil of the inverse of A_zz, as inverse_stencils for the normal problem."""
         return self._inverse_stencil(1.0 / self._spectrum["zz", 0].real)
 
-    #: windows whose spectra are kept (over roughness the contact's extent varies from step to step)
-    kept_windows = 64
+    #: windows whose spectra are kept (over roughness the contact's extent varies from step to step; on
+    #: 81 x 81 a window's four spectra take up to 0.85 MB, and computing them anew about 1 ms)
+    kept_windows = 16
 
     def window(self, shape: tuple[int, int]) -> "InfluenceFFT":
         """The products for tractions within a block of `shape` elements of the grid (cached): a contact

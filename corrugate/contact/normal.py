@@ -109,14 +109,17 @@ class ActiveSetNormalSolver:
 
 def polonsky_keer(A, h: np.ndarray, force: float, area: float, grid: ContactGrid,
                   rtol: float = 1e-13, max_iterations: int = 10000,
-                  initial: np.ndarray | None = None, precondition=None) -> NormalSolution:
+                  initial: np.ndarray | None = None, precondition=None,
+                  precondition_diagonal: float = 1.0) -> NormalSolution:
     """Bound-constrained conjugate gradients for the normal problem (Polonsky & Keer 1999).
 
     A is the dense influence matrix or a function giving A p for a flat p (influence_fft). The start
     is a uniform pressure, or `initial` (a previous solution, rescaled to the force) where given.
     `precondition(residual, contact)`, where given, is a symmetric positive definite approximation of
     A^-1 on the contact elements (Vollebregt's preconditioned BCCG, J. Optim. Theory Appl. 162 (2014)
-    931); its result is projected onto zero total force like the residual."""
+    931); its result is projected onto zero total force like the residual, and precondition_diagonal
+    is its diagonal, which scales the pressure an element gets when it enters the contact (-tau M_ii
+    gap_i; without a preconditioner M = I). No stop while elements are entering."""
     n = h.size
     apply = A.__matmul__ if isinstance(A, np.ndarray) else A
     if initial is not None and initial.sum() > 0.0:
@@ -150,12 +153,12 @@ def polonsky_keer(A, h: np.ndarray, force: float, area: float, grid: ContactGrid
         p[clipped] = 0.0
         overlap = (p == 0.0) & (gap < 0.0)
         delta = 0.0 if overlap.any() else 1.0
-        p[overlap] -= tau * gap[overlap]
+        p[overlap] -= tau * precondition_diagonal * gap[overlap]
         scale = force / (area * p.sum())
         p *= scale
         # A p by linearity (one product per iteration instead of two) unless elements were clipped or added
         displacement = None if clipped.any() or overlap.any() else scale * (displacement - tau * t_displacement)
-        if np.abs(p - p_old).sum() <= rtol * np.abs(p).sum():
+        if not overlap.any() and np.abs(p - p_old).sum() <= rtol * np.abs(p).sum():
             break
     else:
         raise SolverDidNotConverge(f"Polonsky-Keer normal solver did not converge in {max_iterations} iterations")

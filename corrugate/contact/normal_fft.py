@@ -50,6 +50,7 @@ class FFTNormalSolver:
             return unloaded_solution(h, self.grid)
         solution = polonsky_keer(self._apply, h, normal_force, self.area, self.grid,
                                  rtol=self.relative_tolerance, initial=self._last,
-                                 precondition=None if self._stencil is None else self._precondition)
+                                 precondition=None if self._stencil is None else self._precondition,
+                                 precondition_diagonal=1.0 if self._stencil is None else float(self._stencil[1, 1]))
         self._last = solution.pressure
         return solution

@@ -17,7 +17,8 @@ Here S is one FFT product (influence_fft.py) and each outer iteration takes
      (Eisenstat-Walker); tractions pushed out of their disc are brought back onto it, and the step is
      halved until E does not rise.
 It stops when no element's exact own solution (the 2 x 2 problem Gauss-Seidel solves, for the slip of
-all others) differs from its traction by more than relative_tolerance times the largest traction: the
+all others) differs from its traction by more than relative_tolerance times the largest of those own
+solutions (the largest traction at convergence): the
 Gauss-Seidel solver's test, so both stop at the same accuracy. A transient step warm-started from the
 last one takes the last stick area for its first Newton step instead of step 1.
 """
@@ -254,16 +255,20 @@ class FFTTangentialSolver:
         dxx, dyy = self.influence.self_xx, self.influence.self_yy
         safe_bound = np.where(contact, bound, 1.0)
         carried = last_stick is not None
+        # the tests are relative to the largest traction; where the solution is zero traction they need a
+        # floor, far below any traction that matters (1e-9 of the largest friction bound)
+        floor = 1e-9 * float(bound.max())
         gradient_step = 1.0 / max(dxx, dyy)  # the element's own scale: the largest step worth trying
         for outer in range(self.max_outer_iterations):
             own, own_stick, change, scale, failures = _element_solutions(slip, traction, bound, dxx, dyy,
                                                                          self.newton_iterations)
+            scale = max(scale, floor)
             if change <= self.relative_tolerance * scale:
                 exact = self._slip(traction, b, contact)  # free of the updates' rounding
                 own, own_stick, change, scale, failures = _element_solutions(exact, traction, bound, dxx, dyy,
                                                                              self.newton_iterations)
                 slip = exact
-                if change <= self.relative_tolerance * scale:
+                if change <= self.relative_tolerance * max(scale, floor):
                     if failures:
                         raise SolverDidNotConverge(
                             f"tangential element solve: Newton did not converge in {self.newton_iterations} "
