@@ -28,7 +28,7 @@ class FFTNormalSolver:
         self.relative_tolerance = relative_tolerance  # of sum |p|, the change of a CG step (polonsky_keer)
         self._last: np.ndarray | None = None
         #: the local inverse of A_zz that preconditions the conjugate gradients: over the Sec. 4.2 roughness
-        #: on 84 x 84, 39 instead of 103 iterations per step, the same pressures to 3e-13 (measured)
+        #: on 84 x 84, 55 instead of 152 FFT products per solve, the same pressures to 3e-13 (measured)
         self._stencil = influence.normal_inverse_stencil
 
     def reset(self) -> None:
