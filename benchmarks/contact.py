@@ -5,7 +5,7 @@ Fn = 102.9 kN cos(delta)) with the fast and the Clarabel backends in the same ru
     .venv/bin/python benchmarks/contact.py --grid 81
 
 With --grid N the same case runs on N x N elements over the paper's 16.8 mm patch (rolling step = one
-element; above 41 x 41 the fast backend takes its FFT path), against the paper's 21 x 21 grid timed in
+element; above 29 x 29 the fast backend takes its FFT path), against the paper's 21 x 21 grid timed in
 the same run as the baseline; the last line is then
 `fast_ms_per_step=<x> peak_rss_MB=<m> baseline_21_ms_per_step=<b> ratio=<x/b>`, with the process's peak
 resident memory (which includes the interpreter and its libraries, about 150 MB).

@@ -34,9 +34,9 @@ def test_fft_products_equal_the_dense_matrices():
 
 
 def test_fine_grids_take_the_fft_path():
-    assert isinstance(make_solver("fast", paper_grid(41), PAPER_MATERIAL, FRICTION), FastContactSolver)
-    assert paper_grid(41).size == DENSE_MAX_ELEMENTS
-    assert isinstance(make_solver("fast", paper_grid(43), PAPER_MATERIAL, FRICTION), FFTContactSolver)
+    assert isinstance(make_solver("fast", paper_grid(29), PAPER_MATERIAL, FRICTION), FastContactSolver)
+    assert paper_grid(29).size == DENSE_MAX_ELEMENTS
+    assert isinstance(make_solver("fast", paper_grid(31), PAPER_MATERIAL, FRICTION), FFTContactSolver)
 
 
 def _rolled(solver, gaps):
@@ -123,8 +123,8 @@ def test_cattaneo_mindlin_shift_on_81_by_81():
 
 def test_fine_grid_memory_is_linear():
     """Building the 81 x 81 solver and rolling two steps allocates at most 20 MB at the peak (traced by
-    tracemalloc; measured 6.3 MB, and 75 MB for the dense path on 41 x 41): the dense normal matrix
-    alone would be 344 MB on 81 x 81 and the tangential one 1.4 GB."""
+    tracemalloc; 5.8 MB by benchmarks/fine_grid.py, and 75 MB measured once for the dense path on
+    41 x 41): the dense normal matrix alone would be 344 MB on 81 x 81 and the tangential one 1.4 GB."""
     grid = paper_grid(81)
     tracemalloc.start()
     try:

@@ -21,15 +21,17 @@ from .solution import NormalSolution
 class FFTNormalSolver:
     """Normal solves on a fixed grid by conjugate gradients with FFT products (memory O(N))."""
 
-    def __init__(self, grid: ContactGrid, influence: InfluenceFFT, relative_tolerance: float = 1e-13):
+    def __init__(self, grid: ContactGrid, influence: InfluenceFFT, relative_tolerance: float = 1e-13,
+                 preconditioned: bool = True):
         self.grid = grid
         self.area = grid.element_area
         self.influence = influence
         self.relative_tolerance = relative_tolerance  # of sum |p|, the change of a CG step (polonsky_keer)
         self._last: np.ndarray | None = None
-        #: the local inverse of A_zz that preconditions the conjugate gradients: over the Sec. 4.2 roughness
-        #: on 84 x 84, 55 instead of 152 FFT products per solve, the same pressures to 3e-13 (measured)
-        self._stencil = influence.normal_inverse_stencil
+        #: the local inverse of A_zz that preconditions the conjugate gradients (preconditioned=False: none,
+        #: for comparison): over the Sec. 4.2 roughness on 84 x 84, 55 instead of 152 FFT products per
+        #: solve, the same pressures to 3e-13 (benchmarks/fine_grid.py)
+        self._stencil = influence.normal_inverse_stencil if preconditioned else None
 
     def reset(self) -> None:
         """Start the next solve from a uniform pressure, as the first one."""

@@ -170,11 +170,13 @@ class FFTContactSolver(FastContactSolver):
     """The fast backend on fine grids: influence products by FFT, memory linear in the number of
     elements (normal_fft.py, tangential_fft.py) instead of dense blocks that grow with its square."""
 
-    def __init__(self, grid: ContactGrid, material: Material, friction: float):
+    def __init__(self, grid: ContactGrid, material: Material, friction: float, preconditioned: bool = True):
+        """preconditioned=False: both conjugate-gradient solvers without their inverse stencils (the
+        comparison of benchmarks/fine_grid.py)."""
         ContactSolver.__init__(self, grid, material, friction)
         self.influence = InfluenceFFT(self.kernels)
-        self._normal = FFTNormalSolver(grid, self.influence)
-        self._tangential = FFTTangentialSolver(self.influence, friction)
+        self._normal = FFTNormalSolver(grid, self.influence, preconditioned=preconditioned)
+        self._tangential = FFTTangentialSolver(self.influence, friction, preconditioned=preconditioned)
 
     def steady(self, pressure, rigid_slip):
         """Fixed point of transient steps, each solved ten times tighter than the fixed point asks."""
@@ -214,10 +216,10 @@ def check_backend(name: str, field: str = "--solver") -> None:
         raise InputError(field, f"unknown backend {name!r}; choose one of {', '.join(BACKENDS)}")
 
 
-#: grids with more elements than this (41 x 41) take the FFT path of the fast backend: on the paper's
-#: transient start-up both paths took 28 ms per step at 41 x 41 (measured with the machine loaded), the
-#: dense one 4.5 against 82 ms at 21 x 21, while the dense blocks grow with the square of the elements
-DENSE_MAX_ELEMENTS = 41 * 41
+#: grids with more elements than this (29 x 29) take the FFT path of the fast backend, where it is the
+#: faster one (benchmarks/fine_grid.py, 2026-12-15): on the paper's start-up dense 4.7 / FFT 5.2 ms per
+#: step at 29 x 29 and 6.4 / 5.5 at 31 x 31; over the Sec. 4.2 roughness 9.0 / 11.3 and 11.0 / 8.9
+DENSE_MAX_ELEMENTS = 29 * 29
 
 
 def make_solver(backend: str, grid: ContactGrid, material: Material, friction: float) -> ContactSolver:

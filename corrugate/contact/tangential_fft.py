@@ -138,8 +138,10 @@ class FFTTangentialSolver:
     """Transient tangential steps by the active-set method above; products by FFT (influence_fft)."""
 
     def __init__(self, influence: InfluenceFFT, friction: float, relative_tolerance: float = 1e-6,
-                 max_outer_iterations: int = 200, max_cg_iterations: int = 2000):
+                 max_outer_iterations: int = 200, max_cg_iterations: int = 2000, preconditioned: bool = True):
+        """preconditioned=False: the Newton systems' CG with the diagonal alone (for comparison)."""
         self.influence = influence
+        self.preconditioned = preconditioned
         self.grid = influence.grid
         self.friction = friction
         self.relative_tolerance = relative_tolerance  # of max |p_tau|, as the Gauss-Seidel solver
@@ -170,8 +172,9 @@ class FFTTangentialSolver:
     def _newton_direction(self, slip, stick, sliding, unit, bound, curvature, tolerance, forcing):
         """Newton step over the stick tractions and the sliding elements' angles by conjugate gradients,
         preconditioned by the local inverse stencils of influence_fft on the stick tractions (to a
-        reduction of 1e-4: 15 instead of 26 iterations on a step of the paper's start-up at 81 x 81,
-        measured; the FFT inverse of the whole-grid symbol took 41) and the diagonal on the angles.
+        reduction of 1e-4, 15 instead of 26 iterations on a step of the paper's start-up at 81 x 81 and
+        the FFT inverse of the whole grid's symbol 41, measured once; per step, benchmarks/fine_grid.py)
+        and the diagonal on the angles.
 
         The variables are p_J on the stick elements and the angle phi_J of p_J = g_J (cos phi, sin phi)
         on the sliding ones. The gradient is S_J on the stick elements and g_J t_J . S_J on the sliding
@@ -187,7 +190,7 @@ class FFTTangentialSolver:
         r_w = -(tangent[0] * slip[0] + tangent[1] * slip[1])
         v, w = np.zeros_like(slip), np.zeros_like(bound)
         z_v, z_w = np.zeros_like(slip), np.zeros_like(bound)
-        stencils = self._products.inverse_stencils
+        stencils = self._products.inverse_stencils if self.preconditioned else None
         if stencils is None:  # the diagonal
             stencils = tuple(np.pad(np.array([[1.0 / d]]), 1) for d in (dxx, dyy))
         rz = _precondition(r_v, r_w, *stencils, on_stick, angle_diagonal, z_v, z_w)
