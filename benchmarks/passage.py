@@ -1,7 +1,7 @@
 """Time one wheel passage over 2 m of rail in the paper's case (Sec. 4.1: wheel 1, 22.222 m/s, Table 1
 track, 81.92 mm initial corrugation, 21 x 21 contact grid of 0.8 mm) with the `fast` contact solver.
 
-Run:  .venv/bin/python benchmarks/passage.py [--roughness]
+Run:  .venv/bin/python benchmarks/passage.py [--roughness] [--profile]
 The last line is `s_per_passage=<x> steps=<n>` (target: at most 3 s here). The lines before it split the
 time into the dynamics (measured in the same run) and the contact solves, and give their ratio, and
 time the same passage with the reference path of the fast solver (factors and coefficient blocks built
@@ -9,11 +9,16 @@ anew per contact set instead of updated, issue 10) in the same run, with its res
 twice, alternating, and the faster of its two runs counts.
 With --roughness the rail carries the Sec. 4.2 roughness instead (Eq. 21, R0 = 1, 0.005 mm, the
 jin2005_fig5 track): the contact set then changes at almost every step, the normal solver's worst case.
+With --profile, one more passage of the fast path runs under cProfile and its 12 most expensive
+functions (own time) are printed before the last line.
 """
 
 from __future__ import annotations
 
+import cProfile
 import dataclasses
+import io
+import pstats
 import sys
 import time
 
@@ -25,7 +30,16 @@ from corrugate.passage import passage_loads, run_passage
 from corrugate.simulation import prepare
 
 
-def main(roughness: bool) -> None:
+def profile(setup, surface, speed) -> None:
+    """One passage under cProfile: the 12 functions with the largest own time."""
+    profiler = cProfile.Profile()
+    profiler.runcall(run_passage, setup, surface, speed)
+    text = io.StringIO()
+    pstats.Stats(profiler, stream=text).sort_stats("tottime").print_stats(12)
+    print(text.getvalue().split("\n\n", 1)[-1].strip())
+
+
+def main(roughness: bool, with_profile: bool = False) -> None:
     irregularity = ({"kind": "roughness", "peak_to_valley_m": 0.005e-3, "seed": 1} if roughness
                     else {"kind": "periodic", "wavelength_m": 0.08192})
     scenario = scenario_from_dict({
@@ -61,8 +75,10 @@ def main(roughness: bool) -> None:
           f"contact_ms_per_step={1e3 * (t_passage - t_dynamics) / steps:.3f} "
           f"passage_over_dynamics={t_passage / t_dynamics:.1f}")
     print(f"mean_wear_nm={1e9 * np.mean(result.wear_m[10, 20:-20]):.4f} frictional_work_J={result.frictional_work_J:.2f}")
+    if with_profile:
+        profile(setup, surface, speed)
     print(f"s_per_passage={t_passage:.3f} steps={steps}")
 
 
 if __name__ == "__main__":
-    main("--roughness" in sys.argv[1:])
+    main("--roughness" in sys.argv[1:], "--profile" in sys.argv[1:])
