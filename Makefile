@@ -33,12 +33,22 @@ lint: $(STAMP) ## the layer contract (lint-imports), ruff and mypy
 	$(BIN)/ruff check
 	$(BIN)/mypy
 
-# lint first, then every test on both cores
-test: lint ## lint, then every test on both cores
+# lint first, and beside it (the other core) the numba kernels compiled into their cache, which pytest's
+# two workers would otherwise each compile anew in a fresh clone; then every test on both cores
+KERNELS_LOG := $(VENV)/compile_kernels.log
+define lint_and_compile
+	@$(BIN)/python tests/compile_kernels.py > $(KERNELS_LOG) 2>&1 & kernels=$$!; \
+	$(MAKE) --no-print-directory lint; status=$$?; \
+	if ! wait $$kernels; then cat $(KERNELS_LOG); echo "tests/compile_kernels.py failed"; exit 1; fi; exit $$status
+endef
+
+test: $(STAMP) ## lint (the kernels compile beside it), then every test on both cores
+	$(lint_and_compile)
 	$(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=15
 
 # the quick tier: every test but the slow, subprocess and cluster ones (markers in pyproject.toml)
-test-fast: lint ## lint, then the quick tier: no slow, subprocess or cluster tests
+test-fast: $(STAMP) ## lint (the kernels compile beside it), then the quick tier: no slow, subprocess or cluster tests
+	$(lint_and_compile)
 	$(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=15 -m "not slow and not subprocess and not cluster"
 
 # every benchmark of benchmarks/ (each prints its own key=value lines)

@@ -34,10 +34,13 @@ def test_normal_problem_agrees(solvers):
 
 
 @pytest.mark.slow
-def test_thirty_transient_steps_agree(solvers):
-    """30 steps from zero traction: the start-up of rolling, where the tractions change most."""
+def test_the_transient_steps_of_the_start_up_agree(solvers):
+    """22 steps from zero traction: the start-up of rolling, where the tractions change most, until the
+    material at the leading edge of the first step has crossed the 21-element patch (the steady state
+    beyond it: test_steady_rolling_is_a_fixed_point_of_the_reference)."""
     rolling = {name: TransientRolling(s, PAPER_CREEPAGE, GRID.dx, SPEED) for name, s in solvers.items()}
-    for _ in range(30):
+    assert GRID.nx == 21
+    for _ in range(22):
         fast = rolling["fast"].step(paper_gap(GRID), PAPER_NORMAL_FORCE)
         reference = rolling["clarabel"].step(paper_gap(GRID), PAPER_NORMAL_FORCE)
         assert_same_step(fast, reference, FRICTION * reference.pressure.max())

@@ -11,6 +11,9 @@ from corrugate.physics.contact.tangential import NEWTON_ITERATIONS, _slip_elemen
 # 2:1 elements: the self coefficients A_xx and A_yy differ, so Newton iterates (on square elements the
 # element problem is isotropic and one step solves it exactly)
 RECTANGULAR = ContactGrid(21, 42, 0.8e-3, 0.4e-3)
+# the same 2:1 aspect over the same patch on a quarter of the elements, for the Clarabel reference (which
+# takes about 25 x longer on RECTANGULAR's 882 elements): 47 of its 103 contact elements slip
+COARSE_RECTANGULAR = ContactGrid(11, 21, 1.6e-3, 0.8e-3)
 
 
 def brute_force_element(rx, ry, dxx, dyy, bound, n=200001):
@@ -54,14 +57,15 @@ def test_gauss_seidel_raises_when_an_element_newton_does_not_converge():
 @pytest.mark.slow
 def test_rectangular_elements_agree_with_clarabel_with_the_default_newton_cap():
     """Where Newton iterates (2:1 elements), five transient steps from zero traction agree with the
-    reference within the backends test's tolerance: tractions 1e-3 of f pmax."""
-    fast = TransientRolling(make_solver("fast", RECTANGULAR, PAPER_MATERIAL, FRICTION), PAPER_CREEPAGE,
-                            RECTANGULAR.dx, SPEED)
-    reference = TransientRolling(make_solver("clarabel", RECTANGULAR, PAPER_MATERIAL, FRICTION), PAPER_CREEPAGE,
-                                 RECTANGULAR.dx, SPEED)
+    reference within the backends test's tolerance: tractions 1e-3 of f pmax (measured 5e-6; 5e-6 on the
+    21 x 42 grid too)."""
+    fast = TransientRolling(make_solver("fast", COARSE_RECTANGULAR, PAPER_MATERIAL, FRICTION), PAPER_CREEPAGE,
+                            COARSE_RECTANGULAR.dx, SPEED)
+    reference = TransientRolling(make_solver("clarabel", COARSE_RECTANGULAR, PAPER_MATERIAL, FRICTION), PAPER_CREEPAGE,
+                                 COARSE_RECTANGULAR.dx, SPEED)
     for _ in range(5):
-        a = fast.step(paper_gap(RECTANGULAR), PAPER_NORMAL_FORCE)
-        b = reference.step(paper_gap(RECTANGULAR), PAPER_NORMAL_FORCE)
+        a = fast.step(paper_gap(COARSE_RECTANGULAR), PAPER_NORMAL_FORCE)
+        b = reference.step(paper_gap(COARSE_RECTANGULAR), PAPER_NORMAL_FORCE)
     scale = FRICTION * b.pressure.max()
     assert np.abs(a.traction - b.traction).max() <= 1e-3 * scale
     assert (~a.stick[a.contact]).any()  # elements slip, so Newton ran
