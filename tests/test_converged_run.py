@@ -124,23 +124,36 @@ def test_the_results_file_and_info_record_the_pair(tmp_path):
 
 @pytest.mark.parametrize("changes, words", [
     ({"contact": {"grid": "fine"}}, "contact.grid"),
-    ({"contact": {"grid": "converged", "friction": {"law": "exponential", "fkin": 0.18, "fexp1": 0.12,
-                                                     "sabsh1_m_per_s": 0.1}}}, "Coulomb"),
-    ({"wheelset": {"rails": "both", "rotation": "free", "creepage_terms": ["rotation"]}}, "free wheelset"),
     ({"dynamics": {"model": "prescribed", "solve_contact": False}}, "without contact"),
 ])
 def test_what_a_converged_scenario_refuses(tmp_path, changes, words):
-    """contact.grid takes explicit or converged; converged is refused with a friction law (Carter's slip
-    zone needs one coefficient), a free wheelset (its creepages are not known before the passage) and a
-    run without contact, each in one line naming contact.grid (exit 2)."""
+    """contact.grid takes explicit or converged; converged is refused for a run without contact (no slip
+    zone to resolve), in one line naming contact.grid (exit 2)."""
+    data = _data()
+    for key, value in changes.items():
+        data[key] = {**data.get(key, {}), **value}
+    (tmp_path / "s.yaml").write_text(json.dumps(data))
+    line = one_line_error(CliRunner().invoke(app, ["validate", str(tmp_path / "s.yaml")]), "contact.grid")
+    assert words in line
+
+
+@pytest.mark.parametrize("changes", [
+    {"contact": {"grid": "converged", "friction": {"law": "exponential", "fkin": 0.18, "fexp1": 0.12,
+                                                    "sabsh1_m_per_s": 0.1}}},
+    {"wheelset": {"rails": "both", "rotation": "free", "creepage_terms": ["rotation"]}},
+])
+def test_a_converged_scenario_takes_a_friction_law_and_a_free_wheelset(tmp_path, changes):
+    """The pair is picked from each wheel's steady rolling (runner/pair_choice.py, tests/test_converged_free.py):
+    under a friction law (its largest coefficient for Carter's slip length) and for a free wheelset (its
+    steady rolling under the drive torque) validate accepts contact.grid: converged."""
     data = _data()
     for key, value in changes.items():
         data[key] = {**data.get(key, {}), **value}
     if "wheelset" in changes:
         data["creepage"].pop("contact_angle_deg")
     (tmp_path / "s.yaml").write_text(json.dumps(data))
-    line = one_line_error(CliRunner().invoke(app, ["validate", str(tmp_path / "s.yaml")]), "contact.grid")
-    assert words in line
+    result = CliRunner().invoke(app, ["validate", str(tmp_path / "s.yaml")])
+    assert result.exit_code == 0, result.stderr
 
 
 def test_an_explicit_scenarios_text_is_unchanged():

@@ -130,9 +130,9 @@ def _solve_case(case: ContactCase, solver: str, output_path: Path | None) -> Cas
         if output_path is not None:
             raise InputError("--output", "the arrays of grid: converged (two grids) are not written; "
                              "solve its grids explicitly for them")
-        c = converged_steady(grid, material, float(case.friction), CaseResult(case, solver, grid).creepage,
+        c = converged_steady(grid, material, solver_friction(case.friction), CaseResult(case, solver, grid).creepage,
                              case.gap.A_per_mm / MM, case.gap.B_per_mm / MM, case.normal_force_N,
-                             case.speed_m_per_s, backend=solver)
+                             case.speed_m_per_s, backend=solver, slip_estimate=case.initial_slip)
         return CaseResult(case, solver, c.choice.fine, [c.fine], converged=c)
     contact_solver = make_solver(solver, grid, material, solver_friction(case.friction), slip_estimate=case.initial_slip)
     result = CaseResult(case, solver, grid)

@@ -1,21 +1,24 @@
 """A run on the converged grid pair (contact.grid: converged): every passage on both grids of a Richardson
 pair refined along the rolling direction (physics.contact.grid_choice), the wear extrapolated.
 
-The pair is picked once from the run's static loads, creepages and friction: a steady solve of each wheel
-at its static load P0 cos(delta) (Eq. 5) and its Eq. (2) (or stated) creepages on the scenario's explicit
-grid gives the creep force and the contact's length, hence Carter's slip-zone length w; the coarse grid
-has dx = dx_explicit / 2^m, the largest with w / dx >= SLIP_ELEMENTS (the wheel needing the finest
-decides), the fine grid dx / 2, both over the explicit grid's patch with its element width.
+The pair is picked once (corrugate.runner.pair_choice) from each wheel's steady rolling at its static load
+P0 cos(delta) (Eq. 5) on the scenario's explicit grid, at its Eq. (2) (or stated) creepages or, with a free
+wheelset, at those where it rolls steadily under its drive torque: the creep force and the contact's
+length give Carter's slip-zone length w; the coarse grid has dx = dx_explicit / 2^m, the largest with
+w / dx >= SLIP_ELEMENTS (the wheel needing the finest decides), the fine grid dx / 2, both over the
+explicit grid's patch with its element width.
 
 The run's rail surface lives on the coarse grid's cells (its results file, x_m and every per-step dataset
-are the coarse passage's; the analysed length and the run-in are rounded to whole coarse cells). Passage k runs twice over the same surface: on the coarse grid over the coarse
-cells, and on the fine grid over the surface repeated onto cells of dx / 2 (each coarse cell split in two
-of its depth, so both grids roll over the same piecewise-constant rail and the pair differs in the
-contact's discretisation and the rolling step only, including the track model's integration step). The
-wear the passage leaves on each coarse cell is Richardson's 2 w_fine - w_coarse, w_fine the fine wear
-averaged onto the coarse cells; the frictional and creep work likewise, and the power ratio is the
-ratio of the extrapolated works, whose distance from one (its continuum value) is the error estimate.
-Loads, creep forces, creepages and spectra are the coarse passage's.
+are the coarse passage's; the analysed length and the run-in are rounded to whole coarse cells). Passage k
+runs twice over the same surface: on the coarse grid over the coarse cells, and on the fine grid over the
+surface repeated onto cells of dx / 2 (each coarse cell split in two of its depth, so both grids roll over
+the same piecewise-constant rail and the pair differs in the contact's discretisation and the rolling step
+only, including the track model's integration step). A free wheelset turns in each of the two passages
+under that grid's own creep forces (its own settled start and motion). The wear the passage leaves on each
+coarse cell is Richardson's 2 w_fine - w_coarse, w_fine the fine wear averaged onto the coarse cells; the
+frictional and creep work likewise, and the power ratio is the ratio of the extrapolated works, whose
+distance from one (its continuum value) is the error estimate. Loads, creep forces, creepages, the
+wheelset's motion and spectra are the coarse passage's.
 """
 
 from __future__ import annotations
@@ -27,16 +30,15 @@ from typing import Optional
 import numpy as np
 
 from corrugate.analysis.metrics import mean_wear_m, peak_to_trough_m
-from corrugate.physics.contact.converged import steady_on
 from corrugate.physics.contact.energy import EnergyAccount
 from corrugate.physics.contact.grid import ContactGrid
-from corrugate.physics.contact.grid_choice import ConvergedGrid, contact_half_length, converged_grid
+from corrugate.physics.contact.grid_choice import ConvergedGrid
 from corrugate.physics.contact.solver import FastContactSolver, FFTContactSolver
-from corrugate.runner.checks import check_run, contact_geometry, with_run_options
+from corrugate.runner.checks import with_run_options
+from corrugate.runner.pair_choice import explicit_scenario, pick_pair
 from corrugate.runner.records import PassageRecord
 from corrugate.runner.simulation import Simulation
-from corrugate.scenario.loading import load_scenario, scenario_from_dict
-from corrugate.support.errors import InputError
+from corrugate.scenario.loading import load_scenario
 
 #: what a results file and `corrugate info` record as the method
 METHOD = ("Richardson extrapolation in dx: 2 Q(dx/2) - Q(dx) of the wear per coarse cell, the frictional and "
@@ -47,52 +49,6 @@ METHOD = ("Richardson extrapolation in dx: 2 Q(dx/2) - Q(dx) of the wear per coa
 #: influence matrix); make_solver sends grids above 841 elements to the FFT path, which on the pair's
 #: anisotropic grids is the slower one up to 84 x 21 (docs/contact.md, Converged passages)
 PAIR_DENSE_MAX_ELEMENTS = 1764
-
-
-def explicit_scenario(scenario, grid: ContactGrid, cell_m: Optional[float] = None):
-    """The scenario on the explicit grid `grid` (contact.grid: explicit), checked; with `cell_m` its analysed
-    length and run-in rounded to whole cells of that length (the pair's coarse element, so that the fine
-    grid's rail has twice the coarse one's cells and steps)."""
-    data = scenario.canonical()
-    data["contact"].pop("grid", None)
-    data["contact"].update(elements_x=grid.nx, elements_y=grid.ny, element_length_m=grid.dx, element_width_m=grid.dy)
-    if cell_m is not None:
-        for key in ("analysed_length_m", "run_in_length_m"):
-            data["rail"][key] = round(data["rail"][key] / cell_m) * cell_m
-    out = scenario_from_dict(data, base_dir=scenario._base_dir)
-    out.name = scenario.name
-    return out
-
-
-def pick_pair(scenario, halvings: int = 0) -> ConvergedGrid:
-    """The Richardson pair of a scenario (contact.grid: converged): from each wheel's steady solve at its
-    static load and creepages on the explicit grid, the pair of the wheel whose slip zone needs the
-    finest elements; `halvings` > 0 halves both grids that many times (the convergence check of the
-    pair)."""
-    explicit = explicit_scenario(scenario, contact_geometry(scenario)[0])
-    grid, material, _ = contact_geometry(explicit)
-    c = explicit.contact
-    A, B = 1.0 / (2.0 * c.wheel_radius_m), 1.0 / (2.0 * c.rail_crown_radius_m)
-    speed = min(explicit.speed.distinct_m_per_s())
-    choices = []
-    for wheel in check_run(explicit).wheels:
-        normal = wheel.static_load_N * np.cos(explicit.contact_angle_rad(wheel.number))
-        step, _ = steady_on(grid, material, float(c.friction), wheel.creepage, A, B, normal, speed, c.solver)
-        f = step.forces
-        try:
-            choices.append(converged_grid(grid, f["Fn_N"], float(np.hypot(f["Fx_N"], f["Fy_N"])), float(c.friction),
-                                          contact_half_length(grid, step.pressure)))
-        except ValueError as error:
-            raise InputError("contact.grid", f"converged: wheel {wheel.number} at its static load: {error}") from None
-    return halved(min(choices, key=lambda choice: choice.coarse.dx), halvings)
-
-
-def halved(choice: ConvergedGrid, halvings: int) -> ConvergedGrid:
-    """The pair with both grids' element length along x halved `halvings` times (the patch kept)."""
-    factor = 2**halvings
-    c = choice.coarse
-    return dataclasses.replace(choice, coarse=ContactGrid(c.nx * factor, c.ny, c.dx / factor, c.dy),
-                               fine=ContactGrid(2 * c.nx * factor, c.ny, c.dx / (2 * factor), c.dy))
 
 
 def repeated_onto_fine(surface: np.ndarray) -> np.ndarray:
@@ -107,17 +63,20 @@ def averaged_onto_coarse(values: np.ndarray) -> np.ndarray:
 
 
 def _dense_pair(simulation: Simulation) -> None:
-    """The pair's grids up to PAIR_DENSE_MAX_ELEMENTS on the dense path (Coulomb friction, the pair's only)."""
+    """The pair's grids up to PAIR_DENSE_MAX_ELEMENTS on the dense path, with the friction (Coulomb's or the
+    law) and the slip-velocity estimate of the solver it replaces."""
     for wheel in simulation.setup.wheels:
         solver = wheel.solver
         if isinstance(solver, FFTContactSolver) and solver.grid.size <= PAIR_DENSE_MAX_ELEMENTS:
-            wheel.solver = FastContactSolver(solver.grid, solver.material, solver.friction)
+            wheel.solver = FastContactSolver(solver.grid, solver.material, solver.friction_law,
+                                             slip_estimate=solver.slip_estimate)
 
 
 class ConvergedSimulation(Simulation):
     """A Simulation of a scenario with contact.grid: converged: the coarse grid's run (its cells, steps and
     records), each passage also run on the fine grid and the wear, works and power ratio extrapolated.
-    `coarse` and `fine` are the two explicit Simulations, `choice` the pair and what picked it;
+    `coarse` and `fine` are the two explicit Simulations, `choice` the pair and what picked it, `basis` the
+    steady rolling it was picked from (corrugate.runner.pair_choice.PairBasis);
     `halvings` as pick_pair's, `dense_pair` False leaves the pair's grids on make_solver's path."""
 
     def __init__(self, scenario, *, solver: Optional[str] = None, passages: Optional[int] = None,
@@ -125,7 +84,7 @@ class ConvergedSimulation(Simulation):
         if isinstance(scenario, (str, Path)):
             scenario = load_scenario(scenario)
         scenario = with_run_options(scenario, solver=solver, passages=passages)
-        self.choice = pick_pair(scenario, halvings)
+        self.choice, self.basis = pick_pair(scenario, halvings)
         cell = self.choice.coarse.dx
         self.coarse = Simulation(explicit_scenario(scenario, self.choice.coarse, cell))
         self.fine = Simulation(explicit_scenario(scenario, self.choice.fine, cell))
@@ -149,6 +108,7 @@ class ConvergedSimulation(Simulation):
             return {"elements_x": g.nx, "elements_y": g.ny, "element_length_m": g.dx, "element_width_m": g.dy}
         return {"choice": "converged", "method": METHOD, "coarse": grid(c.coarse), "fine": grid(c.fine),
                 "slip_length_m": c.slip_length_m, "force_fraction": c.force_fraction,
+                "picked_from": self.basis.attributes(),
                 "error_estimate": "|1 - power_ratio| (the extrapolated ratio's distance from its continuum value)"}
 
     def _passage(self, k: int, surface: np.ndarray, on_step) -> PassageRecord:

@@ -128,17 +128,10 @@ def _check_oscillations(scenario: Scenario) -> None:
 
 
 def _check_converged_grid(scenario: Scenario) -> None:
-    """contact.grid: converged picks its pair from one steady solve per wheel at the static load and the
-    prescribed creepages with Coulomb's friction: a free wheelset's creepages are not known before the
-    passage, a friction law has no single coefficient for Carter's slip zone, a run without contact has no
-    slip zone."""
+    """contact.grid: converged picks its pair from each wheel's steady rolling (corrugate.runner.pair_choice):
+    a run without contact has no slip zone to resolve."""
     if scenario.contact.grid != "converged":
         return
-    if scenario.wheelset.rotation == "free":
-        raise InputError("contact.grid", "converged: not with a free wheelset (wheelset.rotation: free), whose "
-                                         "creepages are not known before the passage")
-    if not isinstance(scenario.contact.friction, (int, float)):
-        raise InputError("contact.grid", "converged: takes Coulomb's coefficient (contact.friction a number)")
     if not scenario.dynamics.solve_contact:
         raise InputError("contact.grid", "converged: a run without contact (dynamics.solve_contact: false) has "
                                          "no slip zone to resolve")

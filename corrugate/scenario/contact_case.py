@@ -103,8 +103,6 @@ class ContactCase(_Strict):
                 raise ValueError("grid: converged is available for steady rolling (mode: steady) only")
             if self.gap.extra_mm is not None:
                 raise ValueError("gap.extra_mm: not with grid: converged (the extra gap is given on one grid)")
-            if not isinstance(self.friction, (int, float)):
-                raise ValueError("friction: grid: converged takes Coulomb's coefficient (a number)")
         return self
 
     @model_validator(mode="after")

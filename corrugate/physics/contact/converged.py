@@ -9,7 +9,8 @@ import numpy as np
 
 from corrugate.physics.contact.energy import rolling_account
 from corrugate.physics.contact.grid import ContactGrid, Creepage, Material
-from corrugate.physics.contact.grid_choice import ConvergedGrid, contact_half_length, converged_grid
+from corrugate.physics.contact.friction import FrictionLaw, friction_law
+from corrugate.physics.contact.grid_choice import ConvergedGrid, carter_friction, contact_half_length, converged_grid
 from corrugate.physics.contact.rolling import RollingStep, TransientRolling, quadratic_gap
 from corrugate.physics.contact.solver import make_solver
 
@@ -35,24 +36,28 @@ def lateral_profile(step: RollingStep) -> np.ndarray:
     return step.frictional_work_density.sum(axis=1)
 
 
-def steady_on(grid: ContactGrid, material: Material, friction: float, creepage: Creepage, A_per_m: float,
-              B_per_m: float, normal_force_N: float, speed_m_per_s: float, backend: str = "fast"):
-    """(steady RollingStep, its power ratio) on one grid, the rolling step one element."""
-    rolling = TransientRolling(make_solver(backend, grid, material, friction), creepage, grid.dx, speed_m_per_s)
+def steady_on(grid: ContactGrid, material: Material, friction: float | FrictionLaw, creepage: Creepage,
+              A_per_m: float, B_per_m: float, normal_force_N: float, speed_m_per_s: float, backend: str = "fast",
+              slip_estimate: str = "previous"):
+    """(steady RollingStep, its power ratio) on one grid, the rolling step one element; friction Coulomb's
+    coefficient or a law of the slip velocity (make_solver)."""
+    rolling = TransientRolling(make_solver(backend, grid, material, friction, slip_estimate=slip_estimate), creepage,
+                               grid.dx, speed_m_per_s)
     step = rolling.start_steady(quadratic_gap(grid, A_per_m, B_per_m), normal_force_N)
     return step, rolling_account(step, grid, creepage, grid.dx).ratio
 
 
-def converged_steady(grid: ContactGrid, material: Material, friction: float, creepage: Creepage, A_per_m: float,
-                     B_per_m: float, normal_force_N: float, speed_m_per_s: float,
-                     backend: str = "fast") -> ConvergedSteady:
-    """Solve on `grid` (the scenario's) for the creep force and contact length, pick the pair, solve on
-    both and extrapolate (a pair whose coarse grid is `grid` reuses that solve)."""
-    args = (material, friction, creepage, A_per_m, B_per_m, normal_force_N, speed_m_per_s, backend)
+def converged_steady(grid: ContactGrid, material: Material, friction: float | FrictionLaw, creepage: Creepage,
+                     A_per_m: float, B_per_m: float, normal_force_N: float, speed_m_per_s: float,
+                     backend: str = "fast", slip_estimate: str = "previous") -> ConvergedSteady:
+    """Solve on `grid` (the scenario's) for the creep force and contact length, pick the pair (a law's
+    coefficient for Carter's slip length: grid_choice.carter_friction), solve on both and extrapolate (a
+    pair whose coarse grid is `grid` reuses that solve)."""
+    args = (material, friction, creepage, A_per_m, B_per_m, normal_force_N, speed_m_per_s, backend, slip_estimate)
     first, first_ratio = steady_on(grid, *args)
     f = first.forces
-    choice = converged_grid(grid, f["Fn_N"], float(np.hypot(f["Fx_N"], f["Fy_N"])), friction,
-                            contact_half_length(grid, first.pressure))
+    choice = converged_grid(grid, f["Fn_N"], float(np.hypot(f["Fx_N"], f["Fy_N"])),
+                            carter_friction(friction_law(friction)), contact_half_length(grid, first.pressure))
     if choice.coarse == grid:
         coarse, coarse_ratio = first, first_ratio
     else:

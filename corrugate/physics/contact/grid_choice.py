@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from corrugate.physics.contact.friction import FrictionLaw
 from corrugate.physics.contact.grid import ContactGrid
 
 #: slip-zone lengths per coarse element of the Richardson pair. On the paper's tangent contact at 15 %
@@ -63,6 +64,15 @@ class ConvergedGrid:
         """(the extrapolated power ratio, its distance from one: the error estimate)."""
         ratio = cls.extrapolate(coarse_ratio, fine_ratio)
         return ratio, abs(1.0 - ratio)
+
+
+def carter_friction(law: FrictionLaw) -> float:
+    """The coefficient of Carter's slip length for a law of the slip velocity (Coulomb's own coefficient):
+    its largest, law.bounds()[1] (the static one of a falling law, the large-slip limit of a rising one).
+    For a given creep force the slip zone shortens as the coefficient grows, so the largest gives the
+    shortest zone the law allows and a pair at least as fine as the contact needs, whatever mu the slip
+    zone takes at its slip velocities."""
+    return float(law.bounds()[1])
 
 
 def element_length(slip_length_m: float, paper_dx_m: float, slip_elements: float = SLIP_ELEMENTS) -> float:
