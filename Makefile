@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: help venv demo lint test test-fast bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale \
 	boundary-readings boundary-data dipped-weld receptance both-rails free-wheelset-sec41 free-wheelset-sec42 \
-	free-wheelset-dip growth growth-free-wheelset growth-free-wheelset-check growth-free-wheelset-tangent site converged-growth
+	free-wheelset-dip growth growth-free-wheelset growth-free-wheelset-check growth-free-wheelset-tangent site converged-growth converged-curve-map
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -335,6 +335,17 @@ growth-free-wheelset-check: $(foreach c,$(CHECK_RUNS),$(GROWTH_FREE)/$(word 1,$(
 $(GROWTH_FREE)/tangent_%.h5: configs/growth/tangent_free_wheelset_%.yaml $(SOURCES) | $(BIN)/corrugate $(GROWTH_FREE)
 	$(BIN)/corrugate growth $< $(FREE_GRID) -o $@
 growth-free-wheelset-tangent: $(foreach m,traction braking,$(GROWTH_FREE)/tangent_$(m)_wheel_1.png $(GROWTH_FREE)/tangent_$(m)_wheel_2.png) ## the tangent-track maps under traction and braking
+
+# issue 23, item 6: the free-wheelset curve map of growth-free-wheelset on contact.grid: converged (every probe
+# passage on the Richardson pair picked from the wheelset's steady rolling; docs/growth.md, Converged passages),
+# 9 speeds x 32 wavelengths, both rails, 2 workers; prints the wall time and the machine's load before and after
+.PHONY: converged-curve-map
+converged-curve-map: | $(BIN)/corrugate $(GROWTH_FREE) ## the free-wheelset curve map on the converged pair, with its wall time and the load
+	@echo "load average before: $$(cut -d' ' -f1-3 /proc/loadavg)"; start=$$(date +%s); \
+	$(BIN)/corrugate growth configs/growth/sec4_1_track_free_wheelset_converged.yaml $(FREE_GRID) \
+	  -o $(GROWTH_FREE)/curve_converged.h5; status=$$?; \
+	echo "converged-curve-map: wall time $$(( $$(date +%s) - start )) s, load average after: $$(cut -d' ' -f1-3 /proc/loadavg)"; \
+	exit $$status
 
 # --- the paper at its own size (issue 10): every Sec. 4 case over the paper's analysed length (2 m) and
 # passage counts; `make -j2 paper-full`. Sec. 4.1 and the two shortened Sec. 4.2 runs are rerun at 2 m

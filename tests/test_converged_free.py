@@ -121,7 +121,8 @@ def test_a_halving_of_a_free_wheelsets_pair_changes_its_wear_by_less_than_2_perc
 def test_the_results_file_records_what_the_pair_was_picked_from(tmp_path):
     """`corrugate run` of the free wheelset at 0.80 of f Fn: the file's contact_grid names the free
     wheelset's steady rolling, each wheel's creepage and forces there and the drive torque (info --json
-    holds it under contact_grid)."""
+    holds it under contact_grid, info's text names it). The torque balance within 2e-3 (the root-finder's
+    1e-3 of r |Fx| on each side)."""
     torque = _torque_of(XI_80)
     (tmp_path / "s.yaml").write_text(json.dumps(_data(torque=torque, length_m=0.02)))
     out = tmp_path / "s.h5"
@@ -135,6 +136,8 @@ def test_the_results_file_records_what_the_pair_was_picked_from(tmp_path):
     assert [w["wheel"] for w in picked["wheels"]] == [1, 2]
     assert picked["wheels"][0]["longitudinal"] == pytest.approx(XI_80, rel=0.01)
     assert R0 * sum(w["creep_force_x_N"] for w in picked["wheels"]) == pytest.approx(torque, rel=2e-3)
+    text = CliRunner().invoke(app, ["info", str(out)])
+    assert "mm of the free wheelset's steady rolling)" in text.stdout
 
 
 # ------------------------------------------------------------------------------------- friction laws

@@ -82,8 +82,11 @@ def format_converged(grid) -> list[str]:
     def one(g):
         return f"{g['elements_x']} x {g['elements_y']} of {1e3 * g['element_length_m']:.3g} mm"
     errors = ", ".join("-" if e is None else f"{e:.2g}" for e in grid["power_ratio_error"])
+    picked = grid.get("picked_from")  # files written before the pick was recorded have none
+    basis = "" if picked is None else f" of the {picked['rolling']}"
     return [f"contact grid converged: {one(grid['coarse'])} and {one(grid['fine'])} (slip zone "
-            f"{1e3 * grid['slip_length_m']:.3g} mm); wear, works and power ratio by {grid['method'].split(':')[0]}, "
+            f"{1e3 * grid['slip_length_m']:.3g} mm{basis}); wear, works and power ratio by "
+            f"{grid['method'].split(':')[0]}, "
             f"error estimate |1 - power ratio| {errors}"]
 
 
