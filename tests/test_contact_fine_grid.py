@@ -149,3 +149,31 @@ def test_fft_path_settles_on_zero_traction():
     for solver in (FFTContactSolver(grid, PAPER_MATERIAL, FRICTION), FastContactSolver(grid, PAPER_MATERIAL, FRICTION)):
         solution = solver.tangential_step(pressure, zero, zero, 0.1 * np.stack([pressure, pressure]))
         assert np.abs(solution.traction).max() <= 1e-12 * FRICTION * pressure.max()
+
+
+@pytest.mark.slow
+def test_fft_steady_rolling_on_the_finest_torsion_grid_converges_as_the_dense_path():
+    """Steady rolling on 84 x 21 elements (the paper's patch at 0.2 mm along x, 0.8 mm across; wheel 2 of
+    Eq. 2 at its static load with the longitudinal creepage 1e-6, 80 km/h, the falling law with CONTACT's example
+    memory: the solve that reads f11 in paper/friction_torsion.py). The fixed point's contraction rate is
+    estimated close to 1 there, and the transient steps were asked for 1e-15 of max |p_tau|, below the FFT
+    products' rounding (6e-15 to 1e-14 from one active-set iteration to the next): the FFT path stopped with
+    "tangential active-set iterations did not converge in 200 iterations". With the step tolerance floored
+    at 1e-13 it converges and its Fx agrees with the dense path's within 1e-9 relative (both fixed points
+    stop within 1e-7 of max |p_tau|; the force, a sum over the patch, is closer: measured 3e-13)."""
+    import math
+
+    from corrugate.physics.contact import Creepage, quadratic_gap
+    from corrugate.physics.contact.friction import Exponential
+    from corrugate.physics.contact.friction_memory import FrictionMemory
+    from corrugate.scenario import paper
+
+    law = Exponential(fkin=0.18, c1=0.12, h1=0.1, memory=FrictionMemory(3e-6, 1e-3))
+    grid = ContactGrid(84, 21, 16.8e-3 / 84, 0.8e-3)
+    gap = quadratic_gap(grid, A_WHEEL, B_RAIL)
+    load = paper.STATIC_WHEEL_LOAD_N * math.cos(math.radians(paper.CONTACT_ANGLE_DEG[2]))
+    b = paper.CREEPAGES[2]
+    creepage = Creepage(1e-6, b["lateral"], b["spin_per_m"])
+    forces = [float(TransientRolling(solver(grid, PAPER_MATERIAL, law), creepage, grid.dx, 80.0 / 3.6)
+                    .start_steady(gap, load).forces["Fx_N"]) for solver in (FFTContactSolver, FastContactSolver)]
+    assert forces[0] == pytest.approx(forces[1], rel=1e-9)

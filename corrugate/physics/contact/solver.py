@@ -336,6 +336,15 @@ class FFTContactSolver(FastContactSolver):
         self.fallbacks = 0
         self.element_local = False  # the slip-velocity iteration: its Newton method has no element solve for mu(s)
 
+    #: the tightest relative tolerance a transient step of the fixed point is asked for: the FFT products'
+    #: rounding leaves changes of 6e-15 to 1e-14 of max |p_tau| from one active-set iteration to the next
+    #: (84 x 21 elements of the paper's contact), so a fixed point whose contraction rate is estimated close
+    #: to 1 (0.1 steady_tolerance (1 - r) below that) stopped after max_outer_iterations instead
+    min_step_tolerance = 1e-13
+
+    def _set_step_tolerance(self, relative_tolerance):
+        super()._set_step_tolerance(max(relative_tolerance, self.min_step_tolerance))
+
     def steady(self, pressure, rigid_slip, time_step_s=None, speed_m_per_s=None, ahead=None):
         """Fixed point of transient steps, each solved ten times tighter than the fixed point asks."""
         default = self._tangential.relative_tolerance
