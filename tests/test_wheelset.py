@@ -91,6 +91,32 @@ def test_torsional_frequency_of_the_free_wheelset():
     assert 71.0 < torsional_frequency_Hz(wheelset()) < 71.3  # the default set: 71.2 Hz
 
 
+def test_a_seeded_twist_rate_rings_as_the_analytic_damped_oscillator():
+    """seed_twist_rate with no creep forces and no torque (J 50 and 70 kg m^2, c_t 400 N m s/rad): the
+    twist is (theta'_0 / w_d) e^(-a t) sin(w_d t), w^2 = k_t (1/J1 + 1/J2), a = c_t (1/J1 + 1/J2) / 2,
+    w_d^2 = w^2 - a^2, within 1e-9 of its amplitude over 0.1 s (the exact step's rounding; measured
+    about 1e-12); the seed changes theta' by exactly what it states (1e-12 relative), and J1 omega1 + J2
+    omega2 not at all (the state before it: the settled rotation, here an arbitrary common rate 3 rad/s)."""
+    params = wheelset(inertia=(50.0, 70.0), damping=400.0)
+    steps = int(0.1 / DT)
+    motion = WheelsetMotion(params, SPEED, DT, steps, terms=())
+    motion.state = np.array([0.0, 0.0, 3.0, 3.0])
+    seed = 2e-3
+    motion.seed_twist_rate(seed)
+    assert motion.state[2] - motion.state[3] == pytest.approx(seed, rel=1e-12)
+    assert params.inertia @ motion.state[2:] == pytest.approx(120.0 * 3.0, rel=1e-15)
+    for _ in range(steps):
+        motion.advance(np.zeros(2))
+    inverse = 1 / 50.0 + 1 / 70.0
+    w, a = math.sqrt(5e6 * inverse), 400.0 * inverse / 2
+    wd = math.sqrt(w**2 - a**2)
+    t = np.arange(steps) * DT
+    expected = seed / wd * np.exp(-a * t) * np.sin(wd * t)
+    assert np.abs(motion.twist_rad - expected).max() < 1e-9 * seed / wd
+    with pytest.raises(ModelInputError, match="start of a passage"):
+        motion.seed_twist_rate(seed)
+
+
 @pytest.mark.parametrize("slope", [-1.0e6, 0.0, 1.0e6, 3.8e6, 4.8e6])
 def test_creep_damped_torsional_mode_is_the_analytic_damped_oscillator(slope):
     """Equal wheels and slopes: the twist theta obeys J theta'' + (r^2 f / V + 2 c_t) theta' + 2 k_t theta = 0

@@ -86,6 +86,30 @@ def test_free_wheelset_run_resumes_bit_for_bit(tmp_path):
         np.testing.assert_array_equal(whole[name], resumed[name])
 
 
+def test_a_seeded_twist_rate_is_the_passages_initial_state(tmp_path):
+    """wheelset.initial_twist_rate_rad_per_s: each passage's first step has the settled rotation of the run
+    without the seed plus the stated twist rate, omega_1 - omega_2 changed by the seed and the mean rate not
+    at all (equal wheels; 1e-12 rad/s, rounding), the twist at the first step the settled one (1e-15 rad), in
+    both passages; the results file and `info` record the seed. Without the key the scenario's text is that
+    of before the key existed (no `initial_twist_rate_rad_per_s` in it)."""
+    seed = 0.05
+    plain = open_results(run(free_scenario(-4000.0, length=0.02, passages=2), tmp_path / "plain.h5"))
+    path = run(free_scenario(-4000.0, length=0.02, passages=2, initial_twist_rate_rad_per_s=seed), tmp_path / "seeded.h5")
+    seeded = open_results(path)
+    for k in range(2):
+        before, after = plain["angular_velocity_change_rad_per_s"][k, :, 0], seeded["angular_velocity_change_rad_per_s"][k, :, 0]
+        assert abs((after[0] - after[1]) - (before[0] - before[1]) - seed) < 1e-12
+        assert abs(after.mean() - before.mean()) < 1e-12
+        assert abs(seeded["axle_twist_rad"][k, 0] - plain["axle_twist_rad"][k, 0]) < 1e-15
+        assert np.ptp(seeded["axle_twist_rad"][k]) > 10 * np.ptp(plain["axle_twist_rad"][k])
+    assert json.loads(seeded.attrs["wheelset"])["initial_twist_rate_rad_per_s"] == seed
+    assert "initial_twist_rate_rad_per_s" not in json.loads(plain.attrs["wheelset"])
+    assert "initial_twist_rate_rad_per_s" not in free_scenario().to_yaml()
+    assert "initial_twist_rate_rad_per_s: 0.05" in seeded.attrs["scenario_yaml"]
+    result = CliRunner().invoke(app, ["info", str(path)])
+    assert result.exit_code == 0 and "twist rate seeded by 0.05 rad/s" in result.stdout
+
+
 @pytest.mark.parametrize("wheelset, field", [
     ({"rails": "one", "rotation": "free"}, "wheelset.rotation"),
     ({"rails": "both", "drive_torque_N_m": 100.0}, "wheelset.drive_torque_N_m"),
@@ -98,14 +122,18 @@ def test_free_wheelset_run_resumes_bit_for_bit(tmp_path):
     ({"rails": "both", "rotation": "free", "wheel_polar_inertia_kg_m2": 1.0}, "wheelset.wheel_polar_inertia_kg_m2"),
     ({"rails": "both", "rotation": "free", "creepage_terms": ["spin"]}, "wheelset.creepage_terms"),
     ({"rails": "both", "rotation": "free", "creepage_terms": ["rail_head"]}, "wheelset.creepage_terms"),
+    ({"rails": "both", "initial_twist_rate_rad_per_s": 0.01}, "wheelset.initial_twist_rate_rad_per_s"),
+    ({"rails": "both", "rotation": "free", "initial_twist_rate_rad_per_s": 11.0}, "wheelset.initial_twist_rate_rad_per_s"),
+    ({"rails": "both", "rotation": "free", "initial_twist_rate_rad_per_s": ".nan"}, "wheelset.initial_twist_rate_rad_per_s"),
+    ({"rails": "both", "rotation": "free", "initial_twist_rate_rad_per_s": "fast"}, "wheelset.initial_twist_rate_rad_per_s"),
 ])
 def test_bad_wheelset_values_are_refused_in_one_line(tmp_path, wheelset, field):
     """Bad values of a free wheelset: rotation free with one rail, a free wheelset's key with a prescribed
     one, negative or non-finite inertia, stiffness, damping, a drive torque beyond what both contacts can
     carry (0.3 x (N1 r1 + N2 r2) = 25.9 kN m), an unstable explicit coupling (J = 1 kg m^2: margin 0.5),
     an unknown creepage term, the rail_head term without the rotation (nothing would balance the creep torques:
-    before, validate passed and the run stopped at its first passage): `corrugate validate` exits 2 with one
-    line naming the field."""
+    before, validate passed and the run stopped at its first passage), a twist-rate seed with a prescribed
+    rotation, beyond 10 rad/s, not a number: `corrugate validate` exits 2 with one line naming the field."""
     text = ("name: bad\npassages: 1\nrail: {analysed_length_m: 0.03, run_in_length_m: 0.3}\nwheelset: {"
             + ", ".join(f"{k}: {v}" for k, v in wheelset.items()) + "}\n")
     scenario = tmp_path / "bad.yaml"

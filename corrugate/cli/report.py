@@ -18,7 +18,9 @@ def format_wheelset(w: dict) -> list[str]:
     natural = ", ".join(f"{f:.1f}" for f in w["impulse_test_peaks_Hz"])
     lines = ["", f"free wheelset: J {w['wheel_polar_inertia_kg_m2'][0]:g} kg m^2 per wheel, axle k_t "
              f"{w['axle_torsional_stiffness_N_m_per_rad']:.4g} N m/rad, c_t {w['axle_torsional_damping_N_m_s_per_rad']:.4g}"
-             f" N m s/rad, drive torque {w['drive_torque_N_m']:g} N m, creepage terms {', '.join(w['creepage_terms'])}",
+             f" N m s/rad, drive torque {w['drive_torque_N_m']:g} N m, creepage terms {', '.join(w['creepage_terms'])}"
+             + ("" if w.get("initial_twist_rate_rad_per_s") is None else
+                f", twist rate seeded by {w['initial_twist_rate_rad_per_s']:g} rad/s at each passage's start"),
              f"axle torsional mode {w['torsional_frequency_Hz']:.1f} Hz (no contact); track model's impulse-test "
              f"peaks {natural or '-'} Hz at {w['impulse_test_speed_m_per_s']:.5g} m/s; explicit coupling {w['stability_margin']:.3g} times within its "
              f"step limit",

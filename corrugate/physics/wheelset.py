@@ -378,6 +378,21 @@ class WheelsetMotion:
                               f"(torque residual {residual:.4g} N m after {max_evaluations} steady solves): the "
                               "contacts cannot carry this torque in steady rolling")
 
+    def seed_twist_rate(self, twist_rate_rad_per_s: float) -> None:
+        """At the start of a passage (after settling): add theta' = omega_1 - omega_2 = twist_rate_rad_per_s
+        to the state, omega_1 by J_2 / (J_1 + J_2) of it and omega_2 by -J_1 / (J_1 + J_2), so that the
+        angular momentum J_1 omega_1 + J_2 omega_2 of the common rotation is unchanged. Without creep forces
+        (and with equal wheels or no torque) the twist then rings about its start in the axle's torsional
+        mode alone, (theta' / w_d) e^(-a t) sin(w_d t): w = 2 pi torsional_frequency_Hz, a = c_t (1/J_1 +
+        1/J_2) / 2, w_d = sqrt(w^2 - a^2)."""
+        if self.step_index != 0:
+            raise ModelInputError("step", "seed_twist_rate() is for the start of a passage")
+        if not math.isfinite(twist_rate_rad_per_s):
+            raise ModelInputError("initial_twist_rate_rad_per_s", f"must be finite (got {twist_rate_rad_per_s!r})")
+        j1, j2 = self.params.inertia
+        self.state[2] += j2 / (j1 + j2) * twist_rate_rad_per_s
+        self.state[3] -= j1 / (j1 + j2) * twist_rate_rad_per_s
+
     def _settling_slope(self, method: str, creep_slope_N) -> tuple[float, np.ndarray]:
         """For a settling method at step 0: the torque residual's slope in omega over the steepest creep
         slopes, sum(r_i^2 f_i) / V, and the force per wheel below which a force counts as zero,

@@ -4,7 +4,8 @@ of the two-wheel contact loop (corrugate.runner.passage.WheelsetMotion).
 Each passage starts from the wheelset's settled steady rotation at the first contact step
 (corrugate.physics.wheelset.WheelsetMotion.settle; with friction that depends on the slip velocity
 settle_on_steady_rolling, whose steady solves exist where the transient fixed point cycles), so the analysed
-rail does not see a start from V / r0, which takes 0.3-0.6 m to settle (docs/dynamics.md).
+rail does not see a start from V / r0, which takes 0.3-0.6 m to settle (docs/dynamics.md); with
+wheelset.initial_twist_rate_rad_per_s the axle's twist rate is then seeded (WheelsetMotion.seed_twist_rate).
 """
 
 from __future__ import annotations
@@ -51,18 +52,21 @@ class FreeWheelset:
     slopes_N: tuple
     margin: float                      # stability_margin at the lowest speed of the run
     velocity_dependent_friction: bool = False
+    initial_twist_rate_rad_per_s: Optional[float] = None  # the seed added after settling (None: none)
     motion: Optional[WheelsetMotion] = None
 
     def attributes(self) -> dict:
         """What the results file records of the wheelset (root attribute `wheelset`, JSON)."""
         p = self.params
+        seed = {} if self.initial_twist_rate_rad_per_s is None else \
+            {"initial_twist_rate_rad_per_s": self.initial_twist_rate_rad_per_s}
         return {"rotation": "free", "wheel_polar_inertia_kg_m2": list(p.wheel_polar_inertia_kg_m2),
                 "axle_torsional_stiffness_N_m_per_rad": p.axle_torsional_stiffness_N_m_per_rad,
                 "axle_torsional_damping_N_m_s_per_rad": p.axle_torsional_damping_N_m_s_per_rad,
                 "drive_torque_N_m": p.drive_torque_N_m, "rolling_radius_m": list(p.rolling_radius_m),
                 "rail_head_height_m": p.rail_head_height_m, "creepage_terms": list(self.terms),
                 "torsional_frequency_Hz": torsional_frequency_Hz(p), "creep_slope_N": list(self.slopes_N),
-                "stability_margin": self.margin}
+                "stability_margin": self.margin, **seed}
 
     def start_passage(self, speed_m_per_s: float, time_step_s: float, n_steps: int,
                       head_slope_rate_per_s: Optional[np.ndarray],
@@ -74,6 +78,8 @@ class FreeWheelset:
             self.motion.settle_on_steady_rolling(steady_creep_force_x_N, self.slopes_N)
         else:
             self.motion.settle(steady_creep_force_x_N, repeat_creep_force_x_N, self.slopes_N)
+        if self.initial_twist_rate_rad_per_s is not None:
+            self.motion.seed_twist_rate(self.initial_twist_rate_rad_per_s)
 
     def creepage_changes(self) -> np.ndarray:
         return self.motion.creepage_changes()
@@ -113,4 +119,5 @@ def free_wheelset(scenario, normal: list[float], slope_of: Callable[[int], float
                          f"{1.0 / margin:.3g} times its limit (creep damping r^2 f11 / V with f11 = "
                          f"{max(slopes):.4g} N; torsional mode {torsional_frequency_Hz(params):.4g} Hz): "
                          f"raise the inertia")
-    return FreeWheelset(params, tuple(w.creepage_terms), slopes, margin, law.velocity_dependent)
+    return FreeWheelset(params, tuple(w.creepage_terms), slopes, margin, law.velocity_dependent,
+                        w.initial_twist_rate_rad_per_s)

@@ -227,6 +227,11 @@ AxleTorsionalStiffness = Annotated[Float, Field(ge=AXLE_TORSIONAL_STIFFNESS_RANG
                                                 le=AXLE_TORSIONAL_STIFFNESS_RANGE_N_M_PER_RAD[1])]
 AxleTorsionalDamping = Annotated[Float, Field(ge=0, le=MAX_AXLE_TORSIONAL_DAMPING_N_M_S_PER_RAD)]
 RailHeadHeightM = Annotated[Float, Field(ge=0, le=MAX_RAIL_HEAD_HEIGHT_M)]
+#: the seed of the axle's torsion at each passage's start, theta' added to the settled rotation [rad/s]: a
+#: twist amplitude of about theta' / (2 pi f_t), 27 mrad at 10 rad/s and the default 60.2 Hz, a torque of
+#: 130 kN m in the default 5 MN m/rad axle, far above any braking or traction torque the contacts carry
+MAX_INITIAL_TWIST_RATE_RAD_PER_S = 10.0
+InitialTwistRate = Annotated[Float, Field(ge=-MAX_INITIAL_TWIST_RATE_RAD_PER_S, le=MAX_INITIAL_TWIST_RATE_RAD_PER_S)]
 
 #: a static wheel load [N] (dynamics.static_wheel_load_N, a rail override's, a parameter set's): from
 #: 5 kN (a light, empty tram axle of 1 t) to 1 MN, twice the wheel load of the heaviest axle a scenario

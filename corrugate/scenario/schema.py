@@ -35,7 +35,7 @@ from corrugate.scenario import paper
 from corrugate.scenario.bounds import (AXLE_LOAD_RANGE_T, AmplitudeRatio, AxleTorsionalDamping,
     AxleTorsionalStiffness, ContactAngleDeg, ContactElementCount, CreepageRatio,
     CurveRadiusM, ElementSizeM, FieldProblem, Float, HalfDistanceL0M, INPUT_MODEL_CONFIG, Integer,
-    HighestModeHz, MAX_CONTACT_ELEMENTS, MAX_PASSAGES, MAX_SPEED_M_PER_S, MIN_SPEED_M_PER_S, NonNegativeFloat,
+    HighestModeHz, InitialTwistRate, MAX_CONTACT_ELEMENTS, MAX_PASSAGES, MAX_SPEED_M_PER_S, MIN_SPEED_M_PER_S, NonNegativeFloat,
     PoissonRatio, PositiveFloat, RadiusM, RailAreaM2, RailHeadHeightM, RailSecondMomentM4, ShearCoefficient,
     ShearModulusPa, SpeedMPerS, SpinPerM, StaticWheelLoadN, WheelPolarInertiaKgM2, WheelRadiusM, WheelsetAngleDeg,
     refuse_boolean)
@@ -67,7 +67,7 @@ RAIL_BEAM_KEYS = ("beam", "highest_mode_Hz", "section") + RAIL_SECTION_VALUE_KEY
 #: The keys of `wheelset` that only a free wheelset uses.
 FREE_WHEELSET_KEYS = ("wheel_polar_inertia_kg_m2", "axle_torsional_stiffness_N_m_per_rad",
                       "axle_torsional_damping_N_m_s_per_rad", "drive_torque_N_m", "creepage_terms",
-                      "rail_head_height_m")
+                      "rail_head_height_m", "initial_twist_rate_rad_per_s")
 
 
 #: a value of a track-model parameter a scenario overrides (checked by corrugate.scenario.parameter_sets)
@@ -396,6 +396,10 @@ class Wheelset(_Model):
     rail_head_height_m: RailHeadHeightM = Field(
         default=0.0948, description="e, the top of the rail head above the rail's neutral axis (CHN60: I_x / W_head "
         "= 3217 cm^4 / 339.4 cm^3)")
+    initial_twist_rate_rad_per_s: Optional[InitialTwistRate] = Field(
+        default=None, description="a seed of the axle's torsion: the twist rate theta' = omega_1 - omega_2 added at "
+        "each passage's start to the settled rotation, the common rotation J_1 omega_1 + J_2 omega_2 unchanged "
+        "(default none: the settled rotation alone)")
 
     @model_validator(mode="after")
     def _arrangement(self) -> Wheelset:
@@ -490,7 +494,8 @@ class Scenario(_Model):
         """The whole scenario with all defaults filled in (JSON types), as a results file stores it:
         rail.wheel only with one rail (with both it has no meaning, and a scenario that states it is
         refused); creepage.rolling_radius_m only where stated; the rail's beam keys (RAIL_BEAM_KEYS) and
-        `vehicle` only where they differ from their defaults; contact.grid only if converged."""
+        `vehicle` only where they differ from their defaults; contact.grid only if converged;
+        wheelset.initial_twist_rate_rad_per_s only where stated."""
         data = self.model_dump(mode="json")
         if data["vehicle"] == Vehicle().model_dump(mode="json"):  # one wheelset: the text as it was
             data.pop("vehicle")
@@ -501,6 +506,8 @@ class Scenario(_Model):
             data["contact"].pop("grid")
         if self.wheelset.rails == "both":
             data["rail"].pop("wheel")
+        if data["wheelset"]["initial_twist_rate_rad_per_s"] is None:  # no seed: the text as it was
+            data["wheelset"].pop("initial_twist_rate_rad_per_s")
         for section in [data["creepage"]] + [o["creepage"] for o in data["wheelset"]["rail_overrides"].values()]:
             if section.get("rolling_radius_m") is None:
                 section.pop("rolling_radius_m", None)
