@@ -410,18 +410,29 @@ friction-modes: $(FRICTION_RUNS)/braking_free_falling.h5 $(FRICTION_RUNS)/brakin
 # with CONTACT's example (3 um, 1 mm/s) and default (1 um, 10 mm/s) memory, on 0.8, 0.4 and 0.2 mm grids
 # (the 0.2 mm cases about 20 min each on a loaded machine); and the creep-damped torsion under braking
 # (9.39 kN m, 80 km/h) in the time domain from a 0.1 urad seed against its linearised prediction, under
-# the falling law without and with memory, the rising law (and Coulomb 0.1 at 6 kN m, all it carries), on
-# 0.8 mm (1.5 m) and 0.4 mm along x (1 m); larger seeds for the limit cycle; the contacts alone from the
-# settled state (2-5 min per 0.8 mm case on a loaded machine, the 0.4 mm ones much longer)
-.PHONY: friction-cycle friction-torsion
+# the falling law with CONTACT's example memory and without, on 0.8 and 0.4 mm along x (1 m); larger seeds
+# on 0.8 mm for the limit cycle, the rising law and Coulomb 0.1 (at 6 kN m, all it carries); the contacts
+# alone from the settled state on 0.8, 0.4 and 0.2 mm (0.2 mm at 0.4 mm's settled creepages) and 0.2 mm's
+# linearised prediction there (about 1, 4, 20 min per 0.8 / 0.4 / 0.2 mm case on the shared machine)
+.PHONY: friction-cycle friction-torsion friction-torsion-wear
 TORSION := $(BIN)/python -m paper.friction_torsion
 friction-cycle: | $(BIN)/corrugate $(FRICTION_RUNS) ## the falling law's transient cycle with and without friction memory on 0.8-0.2 mm grids
 	$(BIN)/python -m paper.friction_cycle -o $(FRICTION_RUNS)/cycle.json
-friction-torsion: | $(BIN)/corrugate $(FRICTION_RUNS) ## the braking wheelset's torsion from a small seed against its linearised growth, five friction cases
-	$(TORSION) --grids 21 --length-m 1.5 --cases falling/none falling/example falling/default rising/none -o $(FRICTION_RUNS)/torsion_21.json
-	$(TORSION) --grids 21 --length-m 1.5 --cases low01/none --torque-N-m -6000 -o $(FRICTION_RUNS)/torsion_21_6kNm.json
-	$(TORSION) --grids 21 --length-m 1.5 --cases falling/example falling/none --seed-rad 3e-5 -o $(FRICTION_RUNS)/torsion_21_seed30u.json
-	$(TORSION) --grids 21 --length-m 1.0 --cases falling/example --seed-rad 3e-4 -o $(FRICTION_RUNS)/torsion_21_seed300u.json
-	$(TORSION) --grids 21 --length-m 1.0 --cases falling/example --seed-rad 1e-3 -o $(FRICTION_RUNS)/torsion_21_seed1m.json
-	$(TORSION) --contacts-alone --grids 21 42 84 --length-m 0.048 --cases falling/none -o $(FRICTION_RUNS)/contacts_alone.json
-	$(TORSION) --grids 42 --length-m 1.0 --cases falling/none falling/example rising/none -o $(FRICTION_RUNS)/torsion_42.json
+friction-torsion: | $(BIN)/corrugate $(FRICTION_RUNS) ## the braking wheelset's torsion from a small seed against its linearised growth on 0.8-0.2 mm grids
+	$(TORSION) --grids 21 42 --length-m 1.0 --cases falling/example falling/none -o $(FRICTION_RUNS)/torsion_1m.json
+	$(TORSION) --grids 21 --length-m 1.5 --cases falling/example --seed-rad 3e-4 -o $(FRICTION_RUNS)/torsion_21_seed300u.json
+	$(TORSION) --grids 21 --length-m 1.5 --cases falling/example --seed-rad 1e-3 -o $(FRICTION_RUNS)/torsion_21_seed1m.json
+	$(TORSION) --grids 21 --length-m 1.0 --cases rising/none -o $(FRICTION_RUNS)/torsion_21_rising.json
+	$(TORSION) --grids 21 --length-m 1.0 --cases low01/none --torque-N-m -6000 -o $(FRICTION_RUNS)/torsion_21_low01_6kNm.json
+	$(TORSION) --grids 42 --length-m 1.0 --cases falling/example --seed-rad 3e-4 -o $(FRICTION_RUNS)/torsion_42_seed300u.json
+	$(TORSION) --contacts-alone --grids 21 42 --length-m 0.1 --cases falling/example -o $(FRICTION_RUNS)/contacts_alone_example.json
+	$(TORSION) --contacts-alone --grids 84 --length-m 0.06 --cases falling/example --held-from $(FRICTION_RUNS)/contacts_alone_example.json -o $(FRICTION_RUNS)/contacts_alone_example_84.json
+	$(TORSION) --grids 84 --cases falling/example --held-from $(FRICTION_RUNS)/contacts_alone_example.json -o $(FRICTION_RUNS)/torsion_84_prediction.json
+	$(TORSION) --read $(FRICTION_RUNS)/torsion_1m.json $(FRICTION_RUNS)/torsion_21_*.json $(FRICTION_RUNS)/torsion_42_*.json $(FRICTION_RUNS)/contacts_alone_example*.json $(FRICTION_RUNS)/torsion_84_prediction.json
+# the wear the seeded torsion leaves over 10 passages on both rails with the track (configs/friction/braking_seeded_*.yaml:
+# the falling law with and without memory, the rising law, Coulomb 0.1 at 6 kN m; 0.8 mm; 5-15 min each)
+TORSION_WEAR := $(foreach l,falling_memory falling rising low01,$(FRICTION_RUNS)/seeded_$(l).h5)
+$(FRICTION_RUNS)/seeded_%.h5: configs/friction/braking_seeded_%.yaml $(SOURCES) | $(BIN)/corrugate $(FRICTION_RUNS)
+	$(BIN)/corrugate run $< -o $@ --overwrite --no-progress
+friction-torsion-wear: $(TORSION_WEAR) ## the wear of the seeded braking torsion over 10 passages under four friction laws
+	$(TORSION) --wear $^
