@@ -87,21 +87,23 @@ def test_free_wheelset_run_resumes_bit_for_bit(tmp_path):
 
 
 def test_a_seeded_twist_rate_is_the_passages_initial_state(tmp_path):
-    """wheelset.initial_twist_rate_rad_per_s: each passage's first step has the settled rotation of the run
-    without the seed plus the stated twist rate, omega_1 - omega_2 changed by the seed and the mean rate not
-    at all (equal wheels; 1e-12 rad/s, rounding), the twist at the first step the settled one (1e-15 rad), in
-    both passages; the results file and `info` record the seed. Without the key the scenario's text is that
-    of before the key existed (no `initial_twist_rate_rad_per_s` in it)."""
+    """wheelset.initial_twist_rate_rad_per_s: each passage's first step has the settled rotation (both wheels
+    at one rate) plus the stated twist rate, omega_1 - omega_2 = the seed (1e-12 rad/s, rounding) in both
+    passages; in the first, whose rail is the unseeded run's, the mean rate and the twist are the unseeded
+    run's (1e-12 rad/s, 1e-15 rad), while the second settles on a rail the seeded torsion wore differently;
+    the twist then rings (its range 10 times the unseeded run's); the results file and `info` record the
+    seed. Without the key the scenario's text is that of before the key existed."""
     seed = 0.05
     plain = open_results(run(free_scenario(-4000.0, length=0.02, passages=2), tmp_path / "plain.h5"))
     path = run(free_scenario(-4000.0, length=0.02, passages=2, initial_twist_rate_rad_per_s=seed), tmp_path / "seeded.h5")
     seeded = open_results(path)
     for k in range(2):
         before, after = plain["angular_velocity_change_rad_per_s"][k, :, 0], seeded["angular_velocity_change_rad_per_s"][k, :, 0]
-        assert abs((after[0] - after[1]) - (before[0] - before[1]) - seed) < 1e-12
-        assert abs(after.mean() - before.mean()) < 1e-12
-        assert abs(seeded["axle_twist_rad"][k, 0] - plain["axle_twist_rad"][k, 0]) < 1e-15
+        assert abs(before[0] - before[1]) < 1e-12 and abs((after[0] - after[1]) - seed) < 1e-12
         assert np.ptp(seeded["axle_twist_rad"][k]) > 10 * np.ptp(plain["axle_twist_rad"][k])
+    before, after = plain["angular_velocity_change_rad_per_s"][0, :, 0], seeded["angular_velocity_change_rad_per_s"][0, :, 0]
+    assert abs(after.mean() - before.mean()) < 1e-12
+    assert abs(seeded["axle_twist_rad"][0, 0] - plain["axle_twist_rad"][0, 0]) < 1e-15
     assert json.loads(seeded.attrs["wheelset"])["initial_twist_rate_rad_per_s"] == seed
     assert "initial_twist_rate_rad_per_s" not in json.loads(plain.attrs["wheelset"])
     assert "initial_twist_rate_rad_per_s" not in free_scenario().to_yaml()
