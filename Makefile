@@ -427,12 +427,17 @@ friction-torsion: | $(BIN)/corrugate $(FRICTION_RUNS) ## the braking wheelset's 
 	$(TORSION) --grids 42 --length-m 1.0 --cases falling/example --seed-rad 3e-4 -o $(FRICTION_RUNS)/torsion_42_seed300u.json
 	$(TORSION) --contacts-alone --grids 21 42 --length-m 0.1 --cases falling/example -o $(FRICTION_RUNS)/contacts_alone_example.json
 	$(TORSION) --contacts-alone --grids 84 --length-m 0.06 --cases falling/example --held-from $(FRICTION_RUNS)/contacts_alone_example.json -o $(FRICTION_RUNS)/contacts_alone_example_84.json
-	$(TORSION) --grids 84 --cases falling/example --held-from $(FRICTION_RUNS)/contacts_alone_example.json -o $(FRICTION_RUNS)/torsion_84_prediction.json
+	$(TORSION) --grids 84 --cases falling/example --held-from $(FRICTION_RUNS)/contacts_alone_example.json --fft -o $(FRICTION_RUNS)/torsion_84_prediction.json
 	$(TORSION) --read $(FRICTION_RUNS)/torsion_1m.json $(FRICTION_RUNS)/torsion_21_*.json $(FRICTION_RUNS)/torsion_42_*.json $(FRICTION_RUNS)/contacts_alone_example*.json $(FRICTION_RUNS)/torsion_84_prediction.json
 # the wear the seeded torsion leaves over 10 passages on both rails with the track (configs/friction/braking_seeded_*.yaml:
-# the falling law with and without memory, the rising law, Coulomb 0.1 at 6 kN m; 0.8 mm; 5-15 min each)
-TORSION_WEAR := $(foreach l,falling_memory falling rising low01,$(FRICTION_RUNS)/seeded_$(l).h5)
+# the falling law with and without memory, the rising law, Coulomb 0.1 at 6 kN m; 0.8 mm, 3-6 min each; and
+# the falling law with memory on 0.4 mm, one passage, about 12 min, and its baseline, about 5 min)
+TORSION_WEAR := $(foreach l,falling_memory falling rising low01 falling_memory_04mm,$(FRICTION_RUNS)/seeded_$(l).h5)
 $(FRICTION_RUNS)/seeded_%.h5: configs/friction/braking_seeded_%.yaml $(SOURCES) | $(BIN)/corrugate $(FRICTION_RUNS)
 	$(BIN)/corrugate run $< -o $@ --overwrite --no-progress
-friction-torsion-wear: $(TORSION_WEAR) ## the wear of the seeded braking torsion over 10 passages under four friction laws
-	$(TORSION) --wear $^
+# each run's baseline: the same scenario without the seed, one passage (the track's own wear pattern)
+$(FRICTION_RUNS)/unseeded_%.h5: configs/friction/braking_seeded_%.yaml $(SOURCES) | $(BIN)/corrugate $(FRICTION_RUNS)
+	sed -e 's/, initial_twist_rate_rad_per_s: 0.1//' -e 's/^name: braking_seeded_/name: braking_unseeded_/' $< > $(FRICTION_RUNS)/unseeded_$*.yaml
+	$(BIN)/corrugate run $(FRICTION_RUNS)/unseeded_$*.yaml --passages 1 -o $@ --overwrite --no-progress
+friction-torsion-wear: $(TORSION_WEAR) $(TORSION_WEAR:$(FRICTION_RUNS)/seeded_%=$(FRICTION_RUNS)/unseeded_%) ## the wear of the seeded braking torsion over 10 passages under four friction laws
+	$(TORSION) --wear $(TORSION_WEAR) --baseline $(TORSION_WEAR:$(FRICTION_RUNS)/seeded_%=$(FRICTION_RUNS)/unseeded_%)

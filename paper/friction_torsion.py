@@ -334,12 +334,16 @@ def contacts_at_fixed_creepage(case, grid, rolls, gap, loads, creepages, settled
             "seconds": time.perf_counter() - start}
 
 
-def wear_passages(path: Path) -> list[str]:
+def wear_passages(path: Path, baseline: Path | None = None) -> list[str]:
     """The table lines of a scenario run's file (make friction-torsion-wear): per wheel (rail) the wear of
     passages 1 and the last, its mean and its undulation above 20 mm (depth_reading), the surface's
-    undulation after the last passage, and the twist of the first passage fitted by raw_fit."""
+    undulation after the last passage, and the twist of the first passage fitted by raw_fit. With `baseline`
+    (the same scenario without the seed, one passage) also the undulation of passage 1's wear less the
+    baseline's: what the seeded torsion adds to the wear (the track's own pattern, the sleepers' 0.6 m
+    pitch among it, removed)."""
     from corrugate.io.results import open_results
     r = open_results(path)
+    base = None if baseline is None else open_results(baseline)
     k = r.complete_passages
     dx = float(np.diff(r.x_m[:2])[0])
     w = json.loads(r.attrs["wheelset"])
@@ -352,21 +356,29 @@ def wear_passages(path: Path) -> list[str]:
     for i, wheel in enumerate(r.wheels):
         wear = [depth_reading(np.asarray(r["wear_depth_m"][p, i]).mean(axis=0), dx) for p in range(k)]
         surface = depth_reading(np.asarray(r["surface_depth_m"][k - 1, i]).mean(axis=0), dx)
+        added = ""
+        if base is not None:
+            own = depth_reading(np.asarray(base["wear_depth_m"][0, i]).mean(axis=0), dx)
+            extra = depth_reading(np.asarray(r["wear_depth_m"][0, i] - base["wear_depth_m"][0, i]).mean(axis=0), dx)
+            added = (f"{own['undulation_long_rms_nm']:.3g} ({(own['dominant_wavelength_m'] or 0) * 1e3:.0f} mm) | "
+                     f"{extra['mean_depth_nm']:+.3g}, {extra['undulation_long_rms_nm']:.3g} "
+                     f"({(extra['dominant_wavelength_m'] or 0) * 1e3:.0f} mm) | ")
         lines.append(f"| {path.stem} | {dx * 1e3:.1f} | {w['drive_torque_N_m']:g} | "
                      f"{w.get('initial_twist_rate_rad_per_s', 0):g} | {k} | {wheel} | "
                      f"{wear[0]['mean_depth_nm']:.4g}, {wear[-1]['mean_depth_nm']:.4g} | "
                      f"{wear[0]['undulation_long_rms_nm']:.3g}, {wear[-1]['undulation_long_rms_nm']:.3g} "
                      f"({(wear[-1]['dominant_wavelength_m'] or 0) * 1e3:.0f} mm) | "
                      f"{surface['undulation_long_rms_nm']:.3g} ({(surface['dominant_wavelength_m'] or 0) * 1e3:.0f} mm) | "
-                     f"{fit['rate_per_s']:+.2f} /s, {fit['Hz']:.2f} Hz, {fit['amplitude_rad'] * 1e6:.3g} urad, "
+                     f"{added}{fit['rate_per_s']:+.2f} /s, {fit['Hz']:.2f} Hz, {fit['amplitude_rad'] * 1e6:.3g} urad, "
                      f"peak-to-peak {np.ptp(twist) * 1e6:.3g} urad |")
     return lines
 
 
 WEAR_HEADER = ("| run | dx [mm] | torque [N m] | seed [rad/s] | passages | rail | mean wear, passage 1 and last [nm] | "
                "wear undulation > 20 mm RMS, passage 1 and last [nm] (wavelength) | surface undulation after the last "
-               "[nm] (wavelength) | twist of passage 1 (fit: rate, frequency, amplitude) |\n"
-               "|---|---|---|---|---|---|---|---|---|---|")
+               "[nm] (wavelength) | without the seed: undulation of passage 1 [nm] (wavelength) | the seed's part of "
+               "passage 1: mean, undulation [nm] (wavelength) | twist of passage 1 (fit: rate, frequency, amplitude) |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|")
 
 
 def line(r: dict) -> str:
@@ -430,11 +442,15 @@ def main(argv=None) -> int:
                         "84 x 21 take 40 s, the dense path's 140-215 s)")
     parser.add_argument("--read", type=Path, nargs="+", help="print the table of stored runs (JSON of -o) instead")
     parser.add_argument("--wear", type=Path, nargs="+", help="print the wear table of scenario runs' results files instead")
+    parser.add_argument("--baseline", type=Path, nargs="+", help="with --wear: each run's unseeded one-passage run, in order")
     args = parser.parse_args(argv)
     if args.wear:
         print(WEAR_HEADER)
-        for path in args.wear:
-            print("\n".join(wear_passages(path)))
+        baselines = args.baseline or [None] * len(args.wear)
+        if len(baselines) != len(args.wear):
+            parser.error(f"--baseline needs one file per --wear file ({len(args.wear)}), got {len(baselines)}")
+        for path, baseline in zip(args.wear, baselines):
+            print("\n".join(wear_passages(path, baseline)))
         return 0
     results = []
     print(HEADER, flush=True)

@@ -1,8 +1,8 @@
-# configs/friction/braking_seeded_falling_memory.yaml on 0.4 mm along x (42 x 21 elements, the FFT path), 3 passages over
-# 0.6 m for time (docs/friction.md, "Roll-slip"; make friction-torsion-wear).
+# configs/friction/braking_seeded_falling_memory.yaml on 0.4 mm along x (42 x 21 elements, the FFT path), one passage
+# for time (about 12 min; docs/friction.md, "Roll-slip"; make friction-torsion-wear).
 name: braking_seeded_falling_memory_04mm
-passages: 3
-rail: {analysed_length_m: 0.6, run_in_length_m: 0.3}
+passages: 1
+rail: {analysed_length_m: 1.0, run_in_length_m: 0.3}
 speed: {constant_m_per_s: 22.222}
 wear: {scale: 1}
 dynamics: {parameter_set: jin2005_fig5}
