@@ -119,7 +119,7 @@ def run_reading(path: Path, stretch_m: float = 0.2) -> dict:
     """A free-wheelset run's motion (passage 1): the axle twist's and the creep forces' spectral peaks over
     the passage, and the twist's RMS about its mean per stretch_m of rail (does it grow, decay, persist?)."""
     r = open_results(path)
-    twist = np.asarray(r["axle_twist_rad"][0], dtype=float)
+    twist = np.asarray(r["axle_twist_rad"][0, 0], dtype=float)  # passage 1, axle 1
     force = np.asarray(r["creep_force_N"][0, :, :, 0], dtype=float)
     time_step = float(np.mean(np.diff(np.asarray(r["time_s"][0], dtype=float))))
     step_m = float(np.mean(np.diff(np.asarray(r["contact_position_m"][0], dtype=float))))

@@ -39,7 +39,7 @@ def twist_reading(path: Path) -> dict:
     rail, in the last passage. (The records are too short for its frequency: 0.15-0.2 m is 7-9 ms, about
     half a period at 71 Hz; the modes' frequencies come from the linearised wheelset, docs/dynamics.md.)"""
     r = open_results(path)
-    twist = np.asarray(r["axle_twist_rad"][-1], dtype=float)
+    twist = np.asarray(r["axle_twist_rad"][-1, 0], dtype=float)  # the last passage, axle 1
     position = np.asarray(r["contact_position_m"][-1], dtype=float)
     out = {}
     for name, (start, end) in (("after_weld", TWIST_AFTER_WELD_M), ("end", TWIST_END_M)):

@@ -77,7 +77,7 @@ def signal_peaks(r, k: int, from_m: float, n: int = 4) -> dict:
     dt = float(np.median(np.diff(np.asarray(r["time_s"][k - 1]).reshape(-1)[:64])))
     f_t = w["torsional_frequency_Hz"]
     out = {}
-    signals = {"axle_twist_urad": 1e6 * np.asarray(r["axle_twist_rad"][k - 1])[keep]}
+    signals = {"axle_twist_urad": 1e6 * np.asarray(r["axle_twist_rad"][k - 1, 0])[keep]}
     for i in (0, 1):
         signals[f"creep_force_x_wheel_{i + 1}_N"] = np.asarray(r["creep_force_N"][k - 1])[i, keep, 0]
         signals[f"longitudinal_creepage_wheel_{i + 1}_1e-6"] = 1e6 * np.asarray(r["creepage"][k - 1])[i, keep, 0]

@@ -96,14 +96,18 @@ def test_load_spectrum_changes_where_half_wavelengths_fit_the_spacing(params):
     assert np.median(coupling[band]) > 0.05
 
 
-def _wear_scenario(positions, length_m=0.04):
-    return scenario_from_dict({
+def _wear_data(positions, length_m=0.04):
+    return {
         "name": "axles", "passages": 1,
         "rail": {"analysed_length_m": length_m, "run_in_length_m": 0.3},
         "contact": {"elements_x": 11, "elements_y": 11, "element_length_m": 1.6e-3, "element_width_m": 1.6e-3},
         "vehicle": {"axle_positions_m": positions},
         "irregularities": [{"kind": "periodic", "wavelength_m": 0.02, "amplitude_m": 0.5e-6}],
-    })
+    }
+
+
+def _wear_scenario(positions, length_m=0.04):
+    return scenario_from_dict(_wear_data(positions, length_m))
 
 
 def test_far_apart_wheelsets_wear_the_rail_twice_what_one_does(params):
@@ -146,12 +150,70 @@ def test_axle_span_must_fit_on_the_model_rail():
     assert error.value.field == "vehicle.axle_positions_m"
 
 
-def test_several_axles_need_the_track_model_and_prescribed_rotation():
-    for extra in ({"dynamics": {"model": "prescribed"}},
-                  {"wheelset": {"rails": "both", "rotation": "free"}}):
-        with pytest.raises(InputError) as error:
-            scenario_from_dict({"vehicle": {"axle_positions_m": [0.0, 2.5]}, **extra})
-        assert error.value.field == "vehicle.axle_positions_m"
+def test_several_axles_need_the_track_model():
+    with pytest.raises(InputError) as error:
+        scenario_from_dict({"vehicle": {"axle_positions_m": [0.0, 2.5]}, "dynamics": {"model": "prescribed"}})
+    assert error.value.field == "vehicle.axle_positions_m"
+
+
+FREE = {"rails": "both", "rotation": "free", "drive_torque_N_m": 2000.0}
+
+
+def _free_scenario(positions, length_m=0.04, **extra):
+    """The wear scenario above with a free wheelset at each position (FREE: 2 kN m of traction each)."""
+    return scenario_from_dict({**_wear_data(positions, length_m), "wheelset": dict(FREE), **extra})
+
+
+def test_far_apart_free_wheelsets_each_move_and_wear_as_one_does(params):
+    """Two free wheelsets 19.8 m apart (beyond the rail's decay length, as the prescribed test above), each
+    turning on its own with 2 kN m of traction on the paper's curve: each wheelset's twist and wheel rates,
+    its wheels' creep forces and wear are those of a one-wheelset run within 1 % (the issue's figure for the
+    far-apart wear; what is left is the e^(-beta d) < 1e-10 coupling, the trailing wheelset's longer run-in
+    and the nanometres the leading one wore: 0.03 % in the largest of these when measured). The axle axis of
+    the twist holds each wheelset's own motion."""
+    one = next(Simulation(_free_scenario([0.0])).passages())
+    two = next(Simulation(_free_scenario([0.0, 19.8])).passages())
+    assert one.axle_twist_rad.shape == (1, one.load_N.shape[1]) and two.axle_twist_rad.shape == (2, one.load_N.shape[1])
+
+    def close(mine, alone):
+        return np.max(np.abs(mine - alone)) / np.max(np.abs(alone)) < 0.01
+
+    for a in range(2):
+        wheels = slice(2 * a, 2 * a + 2)
+        assert close(two.axle_twist_rad[a], one.axle_twist_rad[0]), a
+        assert close(two.angular_velocity_change_rad_per_s[wheels], one.angular_velocity_change_rad_per_s), a
+        assert close(two.creep_force_N[wheels, :, 0], one.creep_force_N[:, :, 0]), a
+        for rail in range(2):
+            assert abs(two.wear_depth_m[2 * a + rail].sum() / one.wear_depth_m[rail].sum() - 1.0) < 0.01, (a, rail)
+
+
+def test_each_driven_wheelset_of_a_bogie_carries_its_drive_torque(tmp_path):
+    """Two free wheelsets 2.5 m apart (coupled through both rails) on smooth tangent track, each driven at
+    4 kN m (0.154 of mu N per wheel): in steady rolling each axle's r_1 Fx_1 + r_2 Fx_2 (mean creep forces,
+    as `info` gives it per wheelset) is its drive torque (J_1 omega_1' + J_2 omega_2' = T - r.Fx, the twist
+    cancels). Over the passage the mean of T - r.Fx is J (d omega_1 + d omega_2) / t of its wheels' rate
+    changes: measured under 1.4e-5 rad/s each over t = 3.6 ms, about 0.5 N m or 1.3e-4 of T (the balance
+    itself measured 1.3e-5 and 1.7e-4 off), so the bound is 1e-3. Each wheel carries half (equal wheels on
+    equal rails), 1 %."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from corrugate.cli.app import app
+    from corrugate.runner.simulation import run
+
+    data = _wear_data([0.0, 2.5], length_m=0.08)
+    data.pop("irregularities")
+    data["wheelset"] = {**FREE, "drive_torque_N_m": 4000.0}
+    data["creepage"] = {"longitudinal": 0.0, "lateral": 0.0, "spin_per_m": 0.0, "contact_angle_deg": 0.0,
+                        "rolling_radius_m": 0.42}
+    path = run(scenario_from_dict(data), tmp_path / "driven.h5")
+    info = json.loads(CliRunner().invoke(app, ["info", str(path), "--json"]).output)
+    rows = info["wheelset"]["passages"]
+    assert [(p["passage"], p["axle"]) for p in rows] == [(1, 1), (1, 2)]
+    for p in rows:
+        assert abs(p["torque_balance_N_m"] / 4000.0 - 1.0) < 1e-3, p
+        assert abs(0.42 * p["mean_creep_force_x_N"][0] / 2000.0 - 1.0) < 0.01, p  # equal wheels share it
 
 
 def test_a_two_axle_run_works_end_to_end(tmp_path):
@@ -190,3 +252,43 @@ def test_a_two_axle_run_works_end_to_end(tmp_path):
     growth = runner.invoke(app, ["growth", str(scenario), "--speeds", "20", "--wavelengths", "0.02",
                                  "-o", str(tmp_path / "g.h5")])
     assert growth.exit_code == 2 and "vehicle.axle_positions_m" in growth.output
+
+
+def test_a_two_axle_free_wheelset_run_works_end_to_end(tmp_path):
+    """run, info, plot and export of two free wheelsets 2.5 m apart on both rails: wheels 1-4, the axle
+    axis of the twist (axles 1 and 2), `info` one row per passage and wheelset, `export --what load` of
+    wheel 3 its rate and its own axle's twist (the stored numbers, exact), and a resumed run equal to an
+    uninterrupted one (exact: each passage starts afresh from the settled rotation)."""
+    import csv
+    import io
+    import json
+
+    import yaml
+    from typer.testing import CliRunner
+
+    from corrugate import open_results
+    from corrugate.cli.app import app
+
+    scenario = tmp_path / "free_bogie.yaml"
+    scenario.write_text(yaml.safe_dump({**_wear_data([0.0, 2.5]), "passages": 2, "wheelset": dict(FREE)}))
+    out, part = tmp_path / "free_bogie.h5", tmp_path / "part.h5"
+    runner = CliRunner()
+    assert runner.invoke(app, ["run", str(scenario), "-o", str(out)]).exit_code == 0
+    assert runner.invoke(app, ["run", str(scenario), "-o", str(part), "--passages", "1"]).exit_code == 0
+    assert runner.invoke(app, ["run", str(scenario), "-o", str(part), "--resume"]).exit_code == 0
+    r, resumed = open_results(out), open_results(part)
+    assert r.wheels == (1, 2, 3, 4) and r["axle_twist_rad"].shape == (2, 2, r["load_N"].shape[-1])
+    for name in ("axle_twist_rad", "angular_velocity_change_rad_per_s", "wear_depth_m"):
+        np.testing.assert_array_equal(resumed[name], r[name])
+    info = json.loads(runner.invoke(app, ["info", str(out), "--json"]).output)
+    assert [(p["passage"], p["axle"]) for p in info["wheelset"]["passages"]] == [(1, 1), (1, 2), (2, 1), (2, 2)]
+    assert info["wheelset"]["passages"][3]["mean_axle_twist_rad"] == pytest.approx(np.mean(r["axle_twist_rad"][1, 1]))
+    text = runner.invoke(app, ["info", str(out)]).output
+    assert " axle " in text.splitlines()[[i for i, line in enumerate(text.splitlines()) if "free wheelset" in line][0] + 2]
+    assert runner.invoke(app, ["plot", str(out), "load", "--wheel", "3", "-o", str(tmp_path / "l.png")]).exit_code == 0
+    exported = runner.invoke(app, ["export", str(out), "--what", "load", "--wheel", "3"])
+    rows = list(csv.DictReader(io.StringIO(exported.output)))
+    twist = np.array([float(row["axle_twist_rad"]) for row in rows if row["passage"] == "2"])
+    rate = np.array([float(row["angular_velocity_change_rad_per_s"]) for row in rows if row["passage"] == "2"])
+    np.testing.assert_array_equal(twist, r["axle_twist_rad"][1, 1])
+    np.testing.assert_array_equal(rate, r["angular_velocity_change_rad_per_s"][1, 2])

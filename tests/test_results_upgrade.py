@@ -15,11 +15,12 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
+import yaml
 
 from corrugate.io.results import FORMAT, PER_WHEEL, open_results
 from corrugate.io.upgrade import ENERGY_SCALARS
 from corrugate.runner.simulation import run
-from corrugate.scenario.loading import load_scenario
+from corrugate.scenario.loading import load_scenario, scenario_from_dict
 
 DATA = Path(__file__).parent / "data" / "format1"
 ROOT = Path(__file__).resolve().parents[1]
@@ -57,6 +58,9 @@ def test_an_older_file_reads_in_todays_layout(tmp_path, kind):
         if one:
             assert r.wheel_attributes[0]["contact_angle_rad"] == f.attrs["contact_angle_rad"]
             assert "wheel" not in r.attrs and "creepage" not in r.attrs, "per-wheel attributes moved to the wheel"
+        if "axle_twist_rad" in f:  # one axle's twist (passage, step): axle 1 of today's (passage, axle, step)
+            assert np.array_equal(r["axle_twist_rad"], f["axle_twist_rad"][...][:, np.newaxis])
+            assert np.array_equal(r.for_wheel(2)["axle_twist_rad"], f["axle_twist_rad"][...])
     view = r.for_wheel(2)
     assert view["load_N"].shape == r["load_N"][:, -1].shape and view.attrs["wheel"] == 2
 
@@ -112,3 +116,20 @@ def test_resuming_an_older_file_continues_it_in_todays_format(tmp_path):
     for name, values in stored.arrays.items():
         assert np.array_equal(resumed[name][:2], values, equal_nan=True), name
         assert np.array_equal(resumed[name][2], whole[name][2]), name
+
+
+def test_resuming_a_free_wheelset_file_gives_it_the_axle_axis(tmp_path):
+    """A free wheelset's format-1 file (its twist of one axle, no `axle` dimension) resumed with one more
+    passage is rewritten with axle_twist_rad(passage, axle, step): its stored twist as axle 1 (exact), the
+    new passage's equal to an uninterrupted run's on this code (exact)."""
+    old = _old_file(tmp_path, "free")
+    with h5py.File(old) as f:
+        stored = f["axle_twist_rad"][...]
+        # the stored scenario, its defaults of then (J = 50 kg m^2) written out
+        scenario = scenario_from_dict(yaml.safe_load(f.attrs["scenario_yaml"]))
+    resumed = run(scenario, old, passages=3, resume=True)
+    whole = open_results(run(scenario, tmp_path / "whole.h5", passages=3))
+    with h5py.File(resumed) as f:
+        assert f["axle"][...].tolist() == [1] and f["axle_twist_rad"].shape == (3, 1, stored.shape[1])
+        assert np.array_equal(f["axle_twist_rad"][:2, 0], stored)
+        assert np.array_equal(f["axle_twist_rad"][2], whole["axle_twist_rad"][2])

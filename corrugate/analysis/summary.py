@@ -78,27 +78,33 @@ def _finite_or_none(value):
 
 def wheelset_summary(r, wheels: list) -> dict:
     """A free wheelset's readings (file of both wheels with the `wheelset` attribute): its parameters, the
-    axle's torsional frequency next to the track model's natural frequencies, and per passage the torque
-    balance r_1 Fx_1 + r_2 Fx_2 (mean creep forces) against the drive torque, the mean longitudinal
-    creepages run (and their change from the prescribed ones), the mean rate changes and twist."""
+    axle's torsional frequency next to the track model's natural frequencies, and per passage (and per
+    wheelset, `axle`, when there are several) the torque balance r_1 Fx_1 + r_2 Fx_2 (mean creep forces)
+    against the drive torque, the mean longitudinal creepages run (and their change from the prescribed
+    ones), the mean rate changes and twist."""
     w = json.loads(r.attrs["wheelset"])
     radius = np.asarray(w["rolling_radius_m"])
     prescribed = np.array([wheel["creepage"]["longitudinal"] for wheel in wheels])
+    of_wheel = [int(a.get("axle", 1)) for a in r.wheel_attributes]
+    axles = sorted(set(of_wheel))
     passages = []
     for k in range(r.complete_passages):
-        force = np.mean(r["creep_force_N"][k][:, :, 0], axis=1)
-        creepage = np.mean(r["creepage"][k][:, :, 0], axis=1)
-        passages.append({
-            "passage": k + 1,
-            "torque_balance_N_m": float(radius @ force),
-            "drive_torque_N_m": w["drive_torque_N_m"],
-            "mean_creep_force_x_N": [float(v) for v in force],
-            "mean_longitudinal_creepage": [float(v) for v in creepage],
-            "mean_longitudinal_creepage_change": [float(v) for v in creepage - prescribed],
-            "mean_angular_velocity_change_rad_per_s": [float(v) for v in
-                                                       np.mean(r["angular_velocity_change_rad_per_s"][k], axis=1)],
-            "mean_axle_twist_rad": float(np.mean(r["axle_twist_rad"][k])),
-        })
+        for j, axle in enumerate(axles):
+            on = [i for i, a in enumerate(of_wheel) if a == axle]
+            force = np.mean(r["creep_force_N"][k][on, :, 0], axis=1)
+            creepage = np.mean(r["creepage"][k][on, :, 0], axis=1)
+            passages.append({
+                "passage": k + 1,
+                **({} if len(axles) == 1 else {"axle": axle}),
+                "torque_balance_N_m": float(radius @ force),
+                "drive_torque_N_m": w["drive_torque_N_m"],
+                "mean_creep_force_x_N": [float(v) for v in force],
+                "mean_longitudinal_creepage": [float(v) for v in creepage],
+                "mean_longitudinal_creepage_change": [float(v) for v in creepage - prescribed[on]],
+                "mean_angular_velocity_change_rad_per_s": [
+                    float(v) for v in np.mean(r["angular_velocity_change_rad_per_s"][k][on], axis=1)],
+                "mean_axle_twist_rad": float(np.mean(r["axle_twist_rad"][k][j])),
+            })
     one = r.for_wheel(1)
     return {**w, "impulse_test_peaks_Hz": impulse_test_peaks(one), "impulse_test_speed_m_per_s": peaks_speed_m_per_s(one),
             "passages": passages}

@@ -14,20 +14,23 @@ DIRECTION_NAMES = {1: "+x", -1: "-x"}
 
 
 def format_wheelset(w: dict) -> list[str]:
-    """The free wheelset's readings (wheelset_summary) as text lines (the first empty)."""
+    """The free wheelset's readings (wheelset_summary) as text lines (the first empty); with several
+    wheelsets one row per passage and wheelset, its wheels on rails 1 and 2 as 1 and 2."""
     natural = ", ".join(f"{f:.1f}" for f in w["impulse_test_peaks_Hz"])
+    several = any("axle" in p for p in w["passages"])  # one row per passage and wheelset (1 and 2 its rails)
     lines = ["", f"free wheelset: J {w['wheel_polar_inertia_kg_m2'][0]:g} kg m^2 per wheel, axle k_t "
              f"{w['axle_torsional_stiffness_N_m_per_rad']:.4g} N m/rad, c_t {w['axle_torsional_damping_N_m_s_per_rad']:.4g}"
              f" N m s/rad, drive torque {w['drive_torque_N_m']:g} N m, creepage terms {', '.join(w['creepage_terms'])}",
              f"axle torsional mode {w['torsional_frequency_Hz']:.1f} Hz (no contact); track model's impulse-test "
              f"peaks {natural or '-'} Hz at {w['impulse_test_speed_m_per_s']:.5g} m/s; explicit coupling {w['stability_margin']:.3g} times within its "
              f"step limit",
-             f"{'k':>4} {'r1 Fx1 + r2 Fx2 N m':>20} {'drive N m':>10} {'xi_1 run':>11} {'xi_2 run':>11} "
-             f"{'change 1':>10} {'change 2':>10} {'domega rad/s':>14} {'twist urad':>11}"]
+             f"{'k':>4} {'axle ' if several else ''}{'r1 Fx1 + r2 Fx2 N m':>20} {'drive N m':>10} {'xi_1 run':>11} "
+             f"{'xi_2 run':>11} {'change 1':>10} {'change 2':>10} {'domega rad/s':>14} {'twist urad':>11}"]
     for p in w["passages"]:
         xi, d, om = p["mean_longitudinal_creepage"], p["mean_longitudinal_creepage_change"], \
             p["mean_angular_velocity_change_rad_per_s"]
-        lines.append(f"{p['passage']:>4} {p['torque_balance_N_m']:>20.1f} {p['drive_torque_N_m']:>10.1f} "
+        axle = f"{p['axle']:>4} " if several else ""
+        lines.append(f"{p['passage']:>4} {axle}{p['torque_balance_N_m']:>20.1f} {p['drive_torque_N_m']:>10.1f} "
                      f"{xi[0]:>11.4e} {xi[1]:>11.4e} {d[0]:>10.2e} {d[1]:>10.2e} {om[0]:>6.4f}/{om[1]:<7.4f} "
                      f"{1e6 * p['mean_axle_twist_rad']:>11.2f}")
     return lines

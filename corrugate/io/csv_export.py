@@ -8,10 +8,12 @@
 - `surface`: the rail surface depth on its centre line (corrugate.runner.passage.centre_line), one row per
   rail cell: x_m, then one column per passage (`depth_m_passage_K`; passage 0 is the initial surface).
 - `load`: the load history, one row per passage and rolling step: passage, step, time_s,
-  contact_position_m, load_N, creep_force_x_N, creep_force_y_N.
+  contact_position_m, load_N, creep_force_x_N, creep_force_y_N, and for a free wheelset the wheel's
+  angular_velocity_change_rad_per_s and its axle's axle_twist_rad.
 
-A file of both wheels (wheelset.rails: both) is exported for one wheel (`--wheel 1|2`): its rail's
-surface, its load and creep forces, its metrics (the speed and direction are the wheelset's).
+A file of several wheels (wheelset.rails: both, or several wheelsets) is exported for one wheel (`--wheel N`):
+its rail's surface, its load and creep forces (and a free wheelset's rotation and its axle's twist), its
+metrics (the speed and direction are the wheelset's).
 
 Each number is written as the shortest text that reads back as the stored double.
 """
@@ -59,13 +61,14 @@ def _rows_surface(results, passages: list[int]):
 
 
 def _rows_load(results, passages: list[int]):
-    yield ["passage", "step", "time_s", "contact_position_m", "load_N", "creep_force_x_N", "creep_force_y_N"]
+    motion = [name for name in ("angular_velocity_change_rad_per_s", "axle_twist_rad") if name in results.arrays]
+    yield ["passage", "step", "time_s", "contact_position_m", "load_N", "creep_force_x_N", "creep_force_y_N", *motion]
     for k in passages:
         i = k - 1
         for s in range(results["load_N"].shape[1]):
             yield [str(k), str(s), _number(results["time_s"][i, s]), _number(results["contact_position_m"][i, s]),
                    _number(results["load_N"][i, s]), _number(results["creep_force_N"][i, s, 0]),
-                   _number(results["creep_force_N"][i, s, 1])]
+                   _number(results["creep_force_N"][i, s, 1]), *(_number(results[name][i, s]) for name in motion)]
 
 
 def export_csv(results_path, what: str = "metrics", passages: Optional[list[int]] = None,

@@ -17,10 +17,14 @@ every array has `units`). Every run is N >= 1 wheels (one with wheelset.rails: o
     creepage(passage, wheel, step, creepage_component)  the creepages each step ran with: longitudinal,
                                           lateral [-], spin [1/m] (in the rail's axes, as the creep forces;
                                           NaN in passages of an older file that did not record them)
-    angular_velocity_change_rad_per_s(passage, wheel, step), axle_twist_rad(passage, step)
+    axle(axle)                            a free wheelset only: the wheelsets' numbers (1-based, the
+                                          wheel_axle of their wheels)
+    angular_velocity_change_rad_per_s(passage, wheel, step), axle_twist_rad(passage, axle, step)
                                           a free wheelset only (wheelset.rotation: free): each wheel's
                                           angular velocity about V / r0 at each step's start (positive:
-                                          faster in its direction of travel) and the axle's twist phi_1 - phi_2
+                                          faster in its direction of travel) and each axle's twist
+                                          phi_1 - phi_2 (files made before several free wheelsets ran have
+                                          axle_twist_rad(passage, step), read as axle 1: corrugate.io.upgrade)
     spectrum_frequency_Hz(passage, frequency_bin), delta_load_spectrum_N(passage, wheel, frequency_bin)
                                           linear spectrum of Delta P = P - P_static over the contact steps
     static_load_N, peak_to_trough_m, mean_wear_m, frictional_work_J, wear_volume_m3 (passage, wheel)
@@ -44,7 +48,8 @@ revision that continued the run). The format string changes whenever the layout 
 read in today's layout by corrugate.io.upgrade, the one place that knows the older ones.
 
 `Results.for_wheel(i)` reads a file as the one-wheel view of wheel i: its per-wheel arrays without the
-wheel axis, its wheel_attributes at the root of `attrs` (and `wheel`: its number).
+wheel axis (and axle_twist_rad that of its axle, without the axle axis), its wheel_attributes at the root
+of `attrs` (and `wheel`: its number).
 
 Crash safety. A run writes `NAME.h5.partial`. Every per-passage array is allocated at creation for
 all requested passages, each chunk on disk at once (HDF5's early allocation; a full disk shows before the
@@ -226,6 +231,9 @@ class ResultsWriter:
                     ds = f.create_dataset(name, data=np.array([w[key] for w in wheel_attributes], dtype="i8"))
                     ds.dims[0].attach_scale(f["wheel"])
                     ds.attrs["long_name"] = long_name
+                if wheelset_motion:
+                    _scale(f, "axle", np.array(sorted({int(w["axle"]) for w in wheel_attributes}), dtype="i8"),
+                           long_name="wheelset number (1-based, the wheel_axle of its wheels)")
                 _scale(f, "x", x, "m", long_name="rail cell centre along the analysed rail (rolling direction +x)")
                 _scale(f, "y", y, "m", long_name="rail cell centre across the rail")
                 _scale(f, "step", np.arange(n_steps, dtype="i8"), long_name="rolling step")
@@ -255,8 +263,8 @@ class ResultsWriter:
                 if wheelset_motion:
                     variable("angular_velocity_change_rad_per_s", ("passage", "step"), (K, n_steps), "rad/s",
                              long_name="the wheel's angular velocity about V / r0 at the step's start")
-                    variable("axle_twist_rad", ("passage", "step"), (K, n_steps), "rad",
-                             long_name="the axle's twist phi_1 - phi_2 at the step's start")
+                    variable("axle_twist_rad", ("passage", "axle", "step"), (K, f["axle"].size, n_steps), "rad",
+                             long_name="each axle's twist phi_1 - phi_2 at the step's start")
                 variable("spectrum_frequency_Hz", ("passage", "frequency_bin"), (K, n_frequency), "Hz")
                 variable("delta_load_spectrum_N", ("passage", "frequency_bin"), (K, n_frequency), "N",
                          long_name="linear spectrum of Delta P")
@@ -452,6 +460,10 @@ class Results:
         i = numbers.index(wheel)
         view = copy.copy(self)
         view.arrays = {name: (a[:, i] if name in PER_WHEEL else a) for name, a in self.arrays.items()}
+        if "axle_twist_rad" in self.arrays:  # the twist of the wheel's own axle (passage, step)
+            axles = sorted({int(w.get("axle", 1)) for w in self.wheel_attributes})
+            own_axle = axles.index(int(self.wheel_attributes[i].get("axle", 1)))
+            view.arrays["axle_twist_rad"] = self.arrays["axle_twist_rad"][:, own_axle]
         view.initial_surface_depth_m = self.initial_surface_depth_m[i]
         own = {key: value for key, value in self.wheel_attributes[i].items() if key != "number"}
         view.attrs = {**self.attrs, **own, "wheel": wheel}

@@ -9,7 +9,9 @@ rotation's datasets). Files of it made before the running direction was recorded
 `rolling_direction` (every passage ran forward), and files made before the creepages were recorded no
 `creepage` (NaN here: not recorded). Files of either format made before the contact's energy account
 was recorded have no creep_work_J, power_ratio and slip_length_m (NaN here). Every wheel of a
-format-1 file runs on the rail of its number, on axle 1.
+format-1 file runs on the rail of its number, on axle 1. A free wheelset's file of either format made
+before several free wheelsets ran has axle_twist_rad(passage, step), one axle's, without the `axle`
+dimension: read as axle_twist_rad(passage, axle, step) of axle 1.
 """
 
 from __future__ import annotations
@@ -63,6 +65,8 @@ def upgraded(fmt: str, attrs: dict, arrays: dict, initial_surface: np.ndarray, c
         axles = [int(v) for v in coordinates.get("wheel_axle", [1] * len(numbers))]
         per_wheel = json.loads(attrs.pop("wheel_attributes", "[]")) or [{} for _ in numbers]
         wheels = [{"number": n, "rail": r, "axle": a, **o} for n, r, a, o in zip(numbers, rails, axles, per_wheel)]
+    if "axle_twist_rad" in arrays and arrays["axle_twist_rad"].ndim == 2:  # one axle's, before the axle axis
+        arrays["axle_twist_rad"] = arrays["axle_twist_rad"][:, np.newaxis]
     K = arrays["load_N"].shape[0]
     if "rolling_direction" not in arrays:  # not recorded: every passage ran forward
         arrays["rolling_direction"] = np.ones(K)
@@ -76,4 +80,6 @@ def upgraded(fmt: str, attrs: dict, arrays: dict, initial_surface: np.ndarray, c
 
 def needs_rewrite(fmt: str, dataset_names) -> bool:
     """Whether a file must be rewritten in today's layout before a run can append to it (resume)."""
-    return fmt in OLDER_FORMATS or not {"rolling_direction", "creepage", *ENERGY_SCALARS} <= set(dataset_names)
+    names = set(dataset_names)
+    return (fmt in OLDER_FORMATS or not {"rolling_direction", "creepage", *ENERGY_SCALARS} <= names
+            or ("axle_twist_rad" in names and "axle" not in names))

@@ -19,6 +19,12 @@ it runs over are finished by the time it reaches them: the wheelsets' contact lo
 The dynamics see the surface at the start of the passage for every wheelset (the loads are computed before
 the contact, as for one wheelset; a real passage's wear is some nanometres).
 The rail surface after the passage is the one before plus the wear of every wheel on it.
+
+Free wheelsets (wheelset.rotation: free): each wheelset turns on its own, with the scenario's parameters and
+drive torque (every axle driven alike). Its contact loop settles its own rotation at its first contact step
+and steps its own motion (WheelsetSetup.wheelset_motion starts afresh for each wheelset, one after the other);
+the wheelsets couple only through the rails: the loads and the rail-head slope rates of all are computed
+together before any contact, as above.
 """
 
 from __future__ import annotations

@@ -44,8 +44,8 @@ class PassageRecord:
     wear_depth_m (N, ny, n); load_N (N, steps); contact_position_m and time_s (steps); creep_force_N (N,
     steps, 2) Fx, Fy on the wheel; creepage (N, steps, 3) longitudinal, lateral [-], spin [1/m] as run;
     spectrum_frequency_Hz (nfreq); delta_load_spectrum_N (N, nfreq), the linear spectrum of P - P_static;
-    angular_velocity_change_rad_per_s (N, steps) and axle_twist_rad (steps) for a free wheelset, else
-    None; metrics: WHEEL_METRICS name -> (N,)."""
+    angular_velocity_change_rad_per_s (N, steps) and axle_twist_rad (A, steps), each of the A wheelsets'
+    (axle order), for free wheelsets, else None; metrics: WHEEL_METRICS name -> (N,)."""
 
     index: int
     speed_m_per_s: float

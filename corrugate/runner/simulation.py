@@ -169,7 +169,7 @@ class Simulation:
             creepage=np.stack([r.creepage for r in results]),
             spectrum_frequency_Hz=spectra[0][0], delta_load_spectrum_N=np.stack([amp for _, amp in spectra]),
             angular_velocity_change_rad_per_s=None if rates[0] is None else np.stack(rates),
-            axle_twist_rad=results[0].axle_twist_rad,
+            axle_twist_rad=None if rates[0] is None else axle_twists(self.wheels, results),
             metrics={name: np.array([m[name] for m in per_wheel]) for name in per_wheel[0]},
         )
 
@@ -203,6 +203,15 @@ def _axle_wheels(scenario, rails: tuple, solver_of) -> tuple[tuple, tuple]:
                 setups.append(dataclasses.replace(setup, axle=axle, axle_steps=behind, solver=None if solver_of is None
                                                   else solver_of(number)))
     return tuple(wheels), tuple(setups)
+
+
+def axle_twists(wheels: tuple, results) -> np.ndarray:
+    """Each free wheelset's axle twist over a passage (axles, steps), in axle order: the twist of the first
+    of its wheels' results (every wheel of a wheelset carries its axle's)."""
+    first = {}
+    for wheel, result in zip(wheels, results):
+        first.setdefault(wheel.axle, result.axle_twist_rad)
+    return np.stack([first[axle] for axle in sorted(first)])
 
 
 def rail_wear(wheels: tuple, wear: np.ndarray) -> np.ndarray:

@@ -4,7 +4,8 @@
 pass a point of the rail: 0.0 first (the first wheelset, the paper's one), then strictly increasing, each
 distance between consecutive wheelsets in AXLE_SPACING_RANGE_M and the last at most its upper end behind the
 first. The default [0.0] is one wheelset, the paper's model. Every wheelset runs on the rails of
-`wheelset.rails` with the same creepages, contact angles and static loads (corrugate.runner.axles).
+`wheelset.rails` with the same creepages, contact angles and static loads (corrugate.runner.axles); with
+`wheelset.rotation: free` each is a free wheelset of the same parameters and drive torque, turning on its own.
 """
 
 from __future__ import annotations
@@ -57,8 +58,8 @@ class Vehicle(BaseModel):
 def check_vehicle(scenario) -> None:
     """The wheelsets against the rest of the scenario (InputError naming vehicle.axle_positions_m): consecutive
     wheelsets at least a wheel diameter (2 contact.wheel_radius_m) and a contact grid's length apart, so that
-    a wheelset's contact lies wholly on rail its leader has left; several wheelsets need the track model and
-    run with prescribed rotation only (a free wheelset's twist is one axle's in the results file)."""
+    a wheelset's contact lies wholly on rail its leader has left; several wheelsets need the track model
+    (each free wheelset, wheelset.rotation: free, turns on its own: corrugate.runner.axles)."""
     p = scenario.vehicle.axle_positions_m
     if len(p) == 1:
         return
@@ -72,6 +73,3 @@ def check_vehicle(scenario) -> None:
     if scenario.dynamics.model != "track":
         raise InputError("vehicle.axle_positions_m", "several wheelsets need the track model (dynamics.model: "
                                                      "track): they load and couple through its rails")
-    if scenario.wheelset.rotation == "free":
-        raise InputError("vehicle.axle_positions_m", "several wheelsets run with prescribed rotation only "
-                                                     "(wheelset.rotation: free is one wheelset)")
