@@ -14,6 +14,7 @@ from corrugate.runner.simulation import Simulation
 from corrugate.scenario.loading import scenario_from_dict
 from corrugate.scenario.parameter_sets import load_parameter_set
 from corrugate.support.errors import InputError
+from dask_cluster import client, scheduler_address  # noqa: F401 - the session's cluster
 
 SPEED = 22.222
 STEP = 0.8e-3
@@ -169,8 +170,8 @@ def test_far_apart_free_wheelsets_each_move_and_wear_as_one_does(params):
     turning on its own with 2 kN m of traction on the paper's curve: each wheelset's twist and wheel rates,
     its wheels' creep forces and wear are those of a one-wheelset run within 1 % (the issue's figure for the
     far-apart wear; what is left is the e^(-beta d) < 1e-10 coupling, the trailing wheelset's longer run-in
-    and the nanometres the leading one wore: 0.03 % in the largest of these when measured). The axle axis of
-    the twist holds each wheelset's own motion."""
+    and the nanometres the leading one wore: measured, the trailing wheelset's rates 0.19 % off at most, the
+    twist, Fx and wear within 0.03 %). The axle axis of the twist holds each wheelset's own motion."""
     one = next(Simulation(_free_scenario([0.0])).passages())
     two = next(Simulation(_free_scenario([0.0, 19.8])).passages())
     assert one.axle_twist_rad.shape == (1, one.load_N.shape[1]) and two.axle_twist_rad.shape == (2, one.load_N.shape[1])
@@ -219,8 +220,8 @@ def test_each_driven_wheelset_of_a_bogie_carries_its_drive_torque(tmp_path):
 def test_a_two_axle_run_works_end_to_end(tmp_path):
     """run, info, plot, export and roughness on a bogie's two wheelsets on rail 1: wheels 1 and 3 (2 (a - 1) +
     r), their rail and wheelset in the file and in `info`; the rail's surface after each passage is the same
-    for both wheels and carries both wheels' wear (exact: a sum of the stored arrays); growth refused in
-    one line (exit 2)."""
+    for both wheels and carries both wheels' wear (exact: a sum of the stored arrays). (growth: the test of
+    the bogie's growth map below.)"""
     import json
 
     import yaml
@@ -249,9 +250,6 @@ def test_a_two_axle_run_works_end_to_end(tmp_path):
     assert runner.invoke(app, ["plot", str(out), "depth", "--wheel", "3", "-o", str(tmp_path / "d.png")]).exit_code == 0
     assert runner.invoke(app, ["export", str(out), "--wheel", "3"]).exit_code == 0
     assert runner.invoke(app, ["roughness", str(out), "--wheel", "3", "--json"]).exit_code == 0
-    growth = runner.invoke(app, ["growth", str(scenario), "--speeds", "20", "--wavelengths", "0.02",
-                                 "-o", str(tmp_path / "g.h5")])
-    assert growth.exit_code == 2 and "vehicle.axle_positions_m" in growth.output
 
 
 def test_a_two_axle_free_wheelset_run_works_end_to_end(tmp_path):
@@ -292,3 +290,47 @@ def test_a_two_axle_free_wheelset_run_works_end_to_end(tmp_path):
     rate = np.array([float(row["angular_velocity_change_rad_per_s"]) for row in rows if row["passage"] == "2"])
     np.testing.assert_array_equal(twist, r["axle_twist_rad"][1, 1])
     np.testing.assert_array_equal(rate, r["angular_velocity_change_rad_per_s"][1, 2])
+
+
+def test_far_apart_wheelsets_grow_the_rail_twice_what_one_does(tmp_path, client):
+    """A growth map of two wheelsets 19.8 m apart (beyond the rail's static decay length) against one
+    wheelset's, one rail, the Sec. 4.1 track shortened (0.3 m of rail on 11 x 11 elements of 1.6 mm, wear
+    scale S = 100), 40 and 100 mm at 22.222 m/s. The bogie's H is formed from both wheels' wear on the
+    rail; if the wheelsets do not interact, H_bogie = H + H (1 + H / S) = 2 H + H^2 / S (the trailing
+    wheelset runs over the probe plus one real passage's wear of the leading one, H Z / S, and its wear
+    answers that linearly), within 1 %: measured 0.12 and 0.25 % off with 3 m of run-in. The run-in is 3 m
+    because the one-wheelset passage's start transient is still in the analysed rail after 0.5 m (13 % of
+    the probe's load fluctuation at 40 mm, which the trailing wheelset, starting 19.8 m earlier, does not
+    have: H_bogie was then 0.5 and 0.8 % off). The rates per MGT count both axles of a passage
+    (axles_per_passage 2): the same dB per MGT within the same 1 %; `corrugate growth` and `info` on the
+    bogie's map run and name it."""
+    import json
+
+    import yaml
+    from typer.testing import CliRunner
+
+    from corrugate.cli.app import app
+    from corrugate.studies.growth import growth_map
+
+    track = {"name": "growth", "passages": 1, "wear": {"scale": 100}, "dynamics": {"parameter_set": "jin2005_fig5"},
+             "rail": {"analysed_length_m": 0.3, "run_in_length_m": 3.0, "ends_seen_by_dynamics": "held"},
+             "contact": {"elements_x": 11, "elements_y": 11, "element_length_m": 1.6e-3, "element_width_m": 1.6e-3}}
+    speeds, wavelengths = [22.222], [0.04, 0.1]
+    one = growth_map(scenario_from_dict(track), speeds, wavelengths, client, checks=())
+    bogie = {**track, "vehicle": {"axle_positions_m": [0.0, 19.8]}}
+    two = growth_map(scenario_from_dict(bogie), speeds, wavelengths, client, checks=())
+    h = one.ratio
+    assert np.all(np.abs(h) / (2 * 100) < 1e-4)  # the H^2 / S term: far below the tolerance
+    np.testing.assert_array_less(np.abs(two.ratio / (2 * h + h ** 2 / 100) - 1.0), 0.01)
+    assert two.axles == 2 and two.summary()["axles_per_passage"] == 2
+    np.testing.assert_allclose(two.real_terms["growth_dB_per_mgt"], one.real_terms["growth_dB_per_mgt"], rtol=0.01)
+    scenario = tmp_path / "bogie.yaml"
+    scenario.write_text(yaml.safe_dump(bogie))
+    out = tmp_path / "bogie_growth.h5"
+    runner = CliRunner()
+    done = runner.invoke(app, ["growth", str(scenario), "--speeds", "22.222", "--wavelengths", "0.04", "--checks",
+                               "none", "--scheduler", scheduler_address(client), "-o", str(out), "--no-progress"])
+    assert done.exit_code == 0, done.output
+    info = json.loads(runner.invoke(app, ["info", str(out), "--json"]).output)
+    assert info["axles_per_passage"] == 2
+    assert "passages of 2 wheelsets" in runner.invoke(app, ["info", str(out)]).output

@@ -14,7 +14,7 @@ from corrugate.analysis.growth_estimate import growth_of, reason_names, verdicts
 from corrugate.analysis.initiation import (impulse_test_peaks, initiation_summary, peaks_speed_m_per_s,
     rolling_directions)
 from corrugate.analysis.metrics import dominant_wavelength_m, elements_x, surface_drift_m
-from corrugate.analysis.traffic import file_traffic, growth_file_traffic, growth_rates
+from corrugate.analysis.traffic import file_traffic, growth_file_rates, growth_file_traffic
 from corrugate.io.growth_file import open_growth, select_growth_wheel
 from corrugate.io.results import PER_PASSAGE_SCALARS, open_results
 from corrugate.io.sweep_file import read_manifest
@@ -200,7 +200,7 @@ def _growth_rates_summary(path, ds) -> dict:
     """growth_info of a one-rail growth map `ds`."""
     scale, axle = growth_file_traffic(ds)
     ratio = ds["ratio_real"].values + 1j * ds["ratio_imag"].values
-    real = growth_rates(ratio, scale, axle)
+    real = growth_file_rates(ratio, ds)
     reasons = ds["unresolved_reasons"].values
 
     def listed(values):
@@ -209,6 +209,7 @@ def _growth_rates_summary(path, ds) -> dict:
     return {"file": str(path), "kind": "growth", "corrugate_version": ds.attrs.get("corrugate_version", ""),
             "command_line": ds.attrs.get("command_line", ""), "wear_scale": scale,
             "axle_load_t": axle if np.isfinite(axle) else None,  # JSON has no NaN
+            **({} if "axles_per_passage" not in ds.attrs else {"axles_per_passage": int(ds.attrs["axles_per_passage"])}),
             "probe_amplitude_m": float(ds.attrs.get("probe_amplitude_m", np.nan)),
             "impulse_test_peaks_Hz": json.loads(ds.attrs["impulse_test_peaks_Hz"]),
             "impulse_test_speed_m_per_s": ds.attrs.get("impulse_test_speed_m_per_s"),

@@ -64,8 +64,17 @@ def growth_file_traffic(ds) -> tuple[float, float]:
     return scale, traffic_of(scale, scenario, float(wheel), [])["axle_load_t"]
 
 
+
+
 def growth_rates(ratio: np.ndarray, wear_scale: float, axle_load_tonnes: float) -> dict:
     """The growth map's rates in real terms (module docstring), arrays like `ratio`."""
     return {"relative_growth_per_real_passage": growth_per_real_passage(ratio, wear_scale),
             "growth_dB_per_mgt": growth_dB_per_mgt(ratio, wear_scale, axle_load_tonnes),
             "mgt_to_double_or_halve": mgt_to_double_or_halve(ratio, wear_scale, axle_load_tonnes)}
+
+
+def growth_file_rates(ratio: np.ndarray, ds) -> dict:
+    """growth_rates of a growth file's H: its wear scale, and per real passage the tonnage of every wheelset
+    its passage ran (the axle load times `axles_per_passage`, 1 if absent: one wheelset)."""
+    scale, axle = growth_file_traffic(ds)
+    return growth_rates(ratio, scale, axle * int(ds.attrs.get("axles_per_passage", 1)))

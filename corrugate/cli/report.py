@@ -166,8 +166,10 @@ def format_growth_info(summary: dict) -> str:
     lines = [f"{summary['file']}: growth map, {len(summary['speed_m_per_s'])} speeds x "
              f"{len(summary['wavelength_m'])} wavelengths, probe b0 = {1e6 * summary['probe_amplitude_m']:.3g} um, "
              f"corrugate {summary['corrugate_version']}",
-             f"wear scale {summary['wear_scale']:g} (a simulated passage = {summary['wear_scale']:g} real wheel "
-             f"passages), axle load {_or_dash(summary['axle_load_t'], '.4g')} t; track frequencies "
+             f"wear scale {summary['wear_scale']:g} (a simulated passage = {summary['wear_scale']:g} real "
+             + (f"passages of {summary['axles_per_passage']} wheelsets, each wheel's wear on its rail" if
+                summary.get("axles_per_passage", 1) > 1 else "wheel passages")
+             + f"), axle load {_or_dash(summary['axle_load_t'], '.4g')} t; track frequencies "
              + ", ".join(f"{f:.1f}" for f in summary["impulse_test_peaks_Hz"]) + " Hz"
              + ("" if summary["impulse_test_speed_m_per_s"] is None
                 else f" at {float(summary['impulse_test_speed_m_per_s']):.3f} m/s"),

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from corrugate.analysis.traffic import growth_file_traffic, growth_rates
+from corrugate.analysis.traffic import growth_file_rates, growth_file_traffic
 from corrugate.io.growth_file import NOT_JUDGED, open_growth, select_growth_wheel
 from corrugate.plots.output import write_figure
 from corrugate.plots.vehicle import growth_caption
@@ -39,7 +39,7 @@ def rate(ds, quantity: str) -> np.ndarray:
     if quantity in ds:
         return ds[quantity].values
     ratio = ds["ratio_real"].values + 1j * ds["ratio_imag"].values
-    return growth_rates(ratio, *growth_file_traffic(ds))[quantity]
+    return growth_file_rates(ratio, ds)[quantity]
 
 
 def log_wavelength_axis(ax, wavelength_mm) -> None:
@@ -124,7 +124,7 @@ def plot_mgt_to_double_or_halve(ax, ds):
     """The MGT after which an amplitude has doubled (growth, solid) or halved (levelling, dashed)
     against wavelength [mm], one line per speed (log scale)."""
     ratio = ds["ratio_real"].values + 1j * ds["ratio_imag"].values
-    rates = growth_rates(ratio, *growth_file_traffic(ds))
+    rates = growth_file_rates(ratio, ds)
     wavelength_mm = 1e3 * ds["wavelength_m"].values
     for i, v in enumerate(ds["speed_m_per_s"].values):
         mgt = rates["mgt_to_double_or_halve"][i]
@@ -161,7 +161,9 @@ def save_growth_figure(paths, output_path, dpi=90, quantity="relative_growth_per
     if per_mgt:
         plot_mgt_to_double_or_halve(axes[1, 0], ds)
         scale, axle = growth_file_traffic(ds)
-        axes[0, 0].set_title(f"wear scale {scale:g}, axle load {axle:.4g} t", fontsize="medium")
+        axles = int(ds.attrs.get("axles_per_passage", 1))
+        axes[0, 0].set_title(f"wear scale {scale:g}, axle load {axle:.4g} t"
+                             + (f", {axles} axles per passage" if axles > 1 else ""), fontsize="medium")
     if with_map:
         plot_growth_map(axes[-1, 0], ds, quantity, json.loads(ds.attrs["model_frequencies_Hz"]))
     caption = growth_caption(ds.attrs)

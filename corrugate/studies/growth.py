@@ -37,6 +37,13 @@ sign of growth changes with b0 / 2 (amplitude: one more passage per point, and t
 passage's lines cut short) or on the contact grid with half the element length along x (grid: the
 reference and the b0 probes again).
 
+With several wheelsets (vehicle.axle_positions_m) every probe passage runs them all, in passing order
+(corrugate.runner.axles), and H is formed per rail from the wear of every wheel on it: H of the whole
+bogie's passage. Wheelsets that do not interact give H_bogie = H + H (1 + H / S) = 2 H + H^2 / S (the
+trailing wheelset runs over the probe and one real passage's wear of the leading one's, H Z / S), so
+twice one wheelset's H to within |H| / (2 S) relative. A real passage is then that many axles: the rates
+per MGT count the tonnage of all of them (`axles_per_passage` in the file and the JSON).
+
 With contact.grid: converged every passage (the references and the probes) runs on the Richardson pair
 (corrugate.runner.converged_run) and H is formed from the extrapolated wear on the pair's coarse cells; the
 grid check is refused there (the pair is the grid's own check).
@@ -170,11 +177,7 @@ def passage_count(speeds: int, wavelengths: int, rails: int, checks) -> int:
 def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float],
                probe_amplitude_m: float = DEFAULT_PROBE_AMPLITUDE_M, checks=DEFAULT_CHECKS) -> list[Task]:
     """Every passage of the map (passage_count), validated. InputError naming the option if a speed or a
-    wavelength does not fit the scenario; a map of several wheelsets is not built (its probes read each
-    rail's growth from one wheel's wear), refused naming vehicle.axle_positions_m."""
-    if scenario.vehicle.axles > 1:
-        raise InputError("vehicle.axle_positions_m", "a growth map runs one wheelset (its probe passages read each "
-                                                     "rail's growth from one wheel's wear): leave the key out")
+    wavelength does not fit the scenario."""
     for option, values in (("--speeds", speeds_m_per_s), ("--wavelengths", wavelengths_m)):
         if not values:
             raise InputError(option, "no value given")
@@ -252,13 +255,26 @@ def run_task(scenario: dict, base_dir: str) -> dict:
         return {"failure": one_line(failure)}
     nx = simulation.setup.grid.nx  # contact.grid: converged: the coarse grid of the pair, whose cells the rail has
     out = {"wear": [], "profile": [], "static_load_N": [float(v) for v in record.metrics["static_load_N"]]}
-    for wear_depth, initial in zip(record.wear_depth_m, simulation.initial_surface_depth_m):  # the wheel axis
+    for wear_depth, initial in zip(*rail_wear_and_surface(simulation.wheels, record.wear_depth_m,
+                                                           simulation.initial_surface_depth_m)):
         wear, x = interior_line(wear_depth, simulation.x_m, nx)
         profile, _ = interior_line(initial, simulation.x_m, nx)
         out["wear"].append(wear)
         out["profile"].append(profile)
         out["x"] = x
     return out
+
+
+def rail_wear_and_surface(wheels, wear_depth_m: np.ndarray, initial_surface_depth_m: np.ndarray) -> tuple[list, list]:
+    """Per rail, in the order the run's first wheelset has them: the passage's wear of the rail, the sum of the
+    wear of every wheel on it (several wheelsets: the whole bogie's passage, its wheelsets in passing order),
+    and its initial surface. One wheelset: each wheel's own."""
+    wear: dict = {}
+    surface: dict = {}
+    for wheel, w, initial in zip(wheels, wear_depth_m, initial_surface_depth_m):  # the wheel axis
+        wear[wheel.rail] = w if wheel.rail not in wear else wear[wheel.rail] + w
+        surface.setdefault(wheel.rail, initial)
+    return list(wear.values()), list(surface.values())
 
 
 NAN = complex(math.nan, math.nan)
@@ -276,6 +292,7 @@ class GrowthMap:
     rolling_sign: int = 1             # +1: the passages roll in +x, -1 (direction: backward) in -x
     wear_scale: float = 1.0           # real passages per simulated passage
     axle_load_t: float = math.nan     # the tonnage's axle load (corrugate.scenario.tonnage)
+    axles: int = 1                    # wheelsets per passage (vehicle.axle_positions_m): a real passage is that many axles
     wheels: tuple = ()                # (1, 2) for both rails of a wheelset: every array (wheel, speed, wavelength)
     failures: tuple = ()              # one line per passage that could not be computed (its points are NaN)
     checks: tuple = ()                # the checks run (CHECKS); none: every point not judged
@@ -308,7 +325,7 @@ class GrowthMap:
     @property
     def real_terms(self) -> dict:
         """Rates per real passage, in dB per MGT and the MGT to double or halve (corrugate.analysis.traffic)."""
-        return growth_rates(self.ratio, self.wear_scale, self.axle_load_t)
+        return growth_rates(self.ratio, self.wear_scale, self.axle_load_t * self.axles)
 
     @property
     def modes(self) -> tuple[np.ndarray, np.ndarray]:
@@ -338,7 +355,8 @@ class GrowthMap:
         real = {name: _json_values(values) for name, values in self.real_terms.items()}
         growth = self.relative_growth_per_passage
         out = {"speed_m_per_s": self.speed_m_per_s.tolist(), "wavelength_m": self.wavelength_m.tolist(),
-               "wear_scale": self.wear_scale, "axle_load_t": self.axle_load_t, **real,
+               "wear_scale": self.wear_scale, "axle_load_t": self.axle_load_t,
+               **({} if self.axles == 1 else {"axles_per_passage": self.axles}), **real,
                "relative_growth_per_passage": _json_values(growth),
                "drift_m_per_passage": _json_values(self.drift_m_per_passage),
                "verdict": verdicts(growth, self.reasons),
@@ -473,7 +491,8 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     static = float(np.mean(computed[0]["static_load_N"]))  # 2 W / g counts the axle: the wheels' mean
     axle = traffic_of(scenario.wear.scale, scenario.canonical(), static, [])["axle_load_t"]
     common = {"probe_amplitude_m": probe_amplitude_m, "probe_width_m": probe_width_m(scenario), "rolling_sign": sign,
-              "wear_scale": float(scenario.wear.scale), "axle_load_t": axle, "failures": failures, "checks": checks}
+              "wear_scale": float(scenario.wear.scale), "axle_load_t": axle, "failures": failures, "checks": checks,
+              "axles": scenario.vehicle.axles}
     if rails == 1:
         return GrowthMap(speeds, wavelengths, est["ratio"][0], est["half"][0], **common,
                          unresolved_reasons=reasons[0], settled_start_m=start[0], ratio_whole_interior=est["whole"][0])
@@ -566,6 +585,7 @@ def write_growth(path: str | Path, growth: GrowthMap, scenario, command_line: st
                "probe_width_m": growth.probe_width_m, "linearity_tolerance": LINEARITY_TOLERANCE,
                "rolling_direction": growth.rolling_sign,
                "wear_scale": float(scenario.wear.scale), "axle_load_t": growth.axle_load_t,
+               **({} if growth.axles == 1 else {"axles_per_passage": growth.axles}),
                "command_line": command_line,
                "impulse_test_peaks_Hz": json.dumps(frequencies if growth.wheels else frequencies[0]),
                "impulse_test_speed_m_per_s": at,
