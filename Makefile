@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: help venv demo lint test test-fast bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale \
 	boundary-readings boundary-data dipped-weld receptance both-rails free-wheelset-sec41 free-wheelset-sec42 \
-	free-wheelset-dip growth growth-free-wheelset growth-free-wheelset-check growth-free-wheelset-tangent site converged-growth
+	free-wheelset-dip growth growth-free-wheelset growth-free-wheelset-check growth-free-wheelset-tangent site converged-growth bogie-tangent-map
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -375,6 +375,29 @@ grid-convergence: | $(BIN)/corrugate $(CHECKS) ## frictional power and work on 2
 converged-growth: | $(BIN)/corrugate $(CHECKS) ## the tangent growth point on explicit and converged grids (docs/growth.md)
 	$(BIN)/python -m paper.converged_growth -o $(CHECKS)/converged_growth.json
 	@echo "wrote $(CHECKS)/converged_growth.json"
+
+# tangent track under a driven passenger motor bogie (issue 24, item 4; docs/growth.md, "Tangent track with a
+# driven bogie"): two free wheelsets 2.5 m apart, each driven at 0.15 mu N per wheel, both rails, the Timoshenko
+# rail to 5 kHz and the Euler rail beside it; the contact grid is the scenario's (contact.grid: converged there
+# runs the maps on the Richardson pair; then leave the grid check out, BOGIE_GRID_CHECK=). One map is
+# 5 x (1 + 12 x 3) = 185 bogie passages on one worker; the grid check runs the Timoshenko map's fastest resolved
+# point again with half the element length along x.
+BOGIE := runs/bogie_tangent
+BOGIE_GRID := --speeds-kmh 80:160:5 --wavelengths 0.01:0.3:12:log
+BOGIE_GRID_CHECK ?= $(BOGIE)/grid_check.json
+.SECONDARY: $(BOGIE)/timoshenko.h5 $(BOGIE)/euler.h5
+$(BOGIE):
+	mkdir -p $@
+$(BOGIE)/%.h5: configs/bogie/tangent_motor_bogie_%.yaml $(SOURCES) | $(BIN)/corrugate $(BOGIE)
+	$(BIN)/corrugate growth $< $(BOGIE_GRID) --checks length --workers 1 --no-progress --overwrite -o $@
+$(BOGIE)/bogie_tangent.png: $(BOGIE)/timoshenko.h5 $(BOGIE)/euler.h5
+	$(BIN)/python -m paper.bogie_tangent $^ -o $@ --json $(BOGIE)/bogie_tangent.json
+$(BOGIE)/grid_check.json: $(BOGIE)/timoshenko.h5
+	$(BIN)/corrugate growth configs/bogie/tangent_motor_bogie_timoshenko.yaml $$($(BIN)/python -m paper.bogie_tangent \
+	  --fastest $<) --checks grid,length --workers 1 --no-progress --overwrite --json -o $(BOGIE)/grid_check.h5 > $@
+.PHONY: bogie-tangent-map
+bogie-tangent-map: $(BOGIE)/bogie_tangent.png $(BOGIE_GRID_CHECK) ## tangent track, driven motor bogie: Timoshenko and Euler growth maps, figure, grid check
+	cat $(BOGIE)/bogie_tangent.json
 
 # --- friction characteristics with the free wheelset (issues 16 and 17, docs/friction.md): the dipped weld
 # under Coulomb 0.3, the falling law, a modifier's rising law and Coulomb 0.1, on both rails with prescribed
