@@ -111,6 +111,26 @@ def modal_sum(params: VehicleTrackParameters, positions_m, beam: RailBeam = PAPE
     return ModalSum((y @ vectors[:n]) * right.T, eigenvalues)
 
 
+def transfer_receptances(params: VehicleTrackParameters, frequencies_Hz, positions_m,
+                         beam: RailBeam = PAPER_RAIL) -> np.ndarray:
+    """alpha_qp(f) [m/N], complex, of the track alone: the rail's deflection at positions_m[q] for a force on
+    the rail at positions_m[p] (the point receptances on the diagonal; symmetric, Maxwell-Betti): array
+    (P, P, len(frequencies)). One eigen-decomposition for all."""
+    model = assemble(params, beam)
+    track = model.track_slice
+    mass, damping, stiffness = model.mass[track], model.damping[track, track], model.stiffness[track, track]
+    n = mass.size
+    count = len(positions_m)
+    y = np.zeros((count, n))
+    y[:, : model.rail.count] = model.rail.shapes(positions_m)
+    eigenvalues, vectors = scipy.linalg.eig(state_matrix(mass, damping, stiffness))
+    right = np.linalg.solve(vectors, np.concatenate([np.zeros_like(y), y / mass], axis=1).T)  # (2n, P)
+    left = y @ vectors[:n]                                                                       # (P, 2n)
+    weights = (left[:, None, :] * right.T[None, :, :]).reshape(count * count, -1)
+    values = ModalSum(weights, eigenvalues)(frequencies_Hz)
+    return values.reshape(count, count, -1)
+
+
 def point_receptances(params: VehicleTrackParameters, frequencies_Hz, positions_m,
                       beam: RailBeam = PAPER_RAIL) -> np.ndarray:
     """alpha(f) [m/N], complex, of the track alone for a force on the rail at each position (the point
