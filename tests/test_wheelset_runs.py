@@ -67,7 +67,7 @@ def test_free_wheelset_run_balances_the_torque_and_matches_steady_contact(tmp_pa
         assert summary["torsional_frequency_Hz"] == pytest.approx(60.15, abs=0.01)  # sqrt(5e6 x 2 / 70) / (2 pi) = 60.155
         assert summary["passages"][0]["drive_torque_N_m"] == 0.0
         assert abs(summary["passages"][0]["torque_balance_N_m"]) < 0.01 * np.max(np.abs(force)) * RADII[0]
-        assert r["angular_velocity_change_rad_per_s"].shape == (1, 2, steps) and r["axle_twist_rad"].shape == (1, steps)
+        assert r["angular_velocity_change_rad_per_s"].shape == (1, 2, steps) and r["axle_twist_rad"].shape == (1, 1, steps)  # (passage, axle, step)
 
 
 def test_free_wheelset_run_resumes_bit_for_bit(tmp_path):
