@@ -380,7 +380,7 @@ converged-growth: | $(BIN)/corrugate $(CHECKS) ## the tangent growth point on ex
 # driven bogie"): two free wheelsets 2.5 m apart, each driven at 0.15 mu N per wheel, both rails, the Timoshenko
 # rail to 5 kHz and the Euler rail beside it; the contact grid is the scenario's (contact.grid: converged there
 # runs the maps on the Richardson pair; then leave the grid check out, BOGIE_GRID_CHECK=). One map is
-# 5 x (1 + 12 x 3) = 185 bogie passages on one worker; the grid check runs the Timoshenko map's fastest resolved
+# 5 x (1 + 12 x 3) = 185 bogie passages on one worker; the grid check runs the Timoshenko map's fastest (resolved or not)
 # point again with half the element length along x.
 BOGIE := runs/bogie_tangent
 BOGIE_GRID := --speeds-kmh 80:160:5 --wavelengths 0.01:0.3:12:log

@@ -6,12 +6,13 @@
 
 The maps are `corrugate growth` files of configs/bogie/tangent_motor_bogie_{timoshenko,euler}.yaml (two free
 wheelsets 2.5 m apart, every axle driven, both rails; H of the whole bogie's passage per rail). The reading,
-per map and rail: the fastest growth among the resolved points (speed, wavelength, the frequency V / lambda
-at which the wheel passes it) and, per speed, the wavelength and frequency of the largest resolved rate (does
-the fastest growth keep its frequency or its wavelength as the speed changes?). The figure: one panel per rail
+per map and rail: the fastest growth among the resolved points and among all points (speed, wavelength, the
+frequency V / lambda at which the wheel passes it, resolved or not) and, per speed, the wavelength and
+frequency of the largest rate (does the fastest growth keep its frequency or its wavelength as the speed
+changes?). The figure: one panel per rail
 and beam, the growth per simulated passage against wavelength, one line per speed, unresolved points grey.
-`--fastest` prints the corrugate growth options of the Timoshenko map's fastest resolved point over both rails
-(`--speeds-kmh V --wavelengths L`), for the grid check of that point.
+`--fastest` prints the corrugate growth options of the Timoshenko map's fastest point over both rails, resolved
+or not (`--speeds-kmh V --wavelengths L`), for the grid check of that point.
 """
 
 from __future__ import annotations
@@ -28,23 +29,27 @@ from corrugate.support.atomic import write_or_print
 
 
 def rail_reading(ds) -> dict:
-    """One rail's map: its fastest resolved growth and, per speed, where its largest resolved rate lies."""
+    """One rail's map: its fastest resolved growth (None if no point is resolved), its fastest growth of all
+    points (resolved or not) and, per speed, where its largest rate lies (resolved or not)."""
     growth = ds["relative_growth_per_passage"].values
     resolved = ds["unresolved_reasons"].values == 0
     speeds = ds["speed_m_per_s"].values
     wavelengths = ds["wavelength_m"].values
     per_speed = []
     for i, v in enumerate(speeds):
-        row = np.where(resolved[i], growth[i], -np.inf)
-        j = int(np.argmax(row))
+        j = int(np.nanargmax(growth[i]))
         per_speed.append({"speed_kmh": float(3.6 * v), "wavelength_m": float(wavelengths[j]),
                           "frequency_Hz": float(v / wavelengths[j]), "growth_per_passage": float(growth[i, j]),
-                          "resolved": bool(np.isfinite(row[j]))})
+                          "resolved": bool(resolved[i, j])})
+    def point(i, j):
+        return {"speed_kmh": float(3.6 * speeds[i]), "wavelength_m": float(wavelengths[j]),
+                "frequency_Hz": float(speeds[i] / wavelengths[j]), "growth_per_passage": float(growth[i, j]),
+                "resolved": bool(resolved[i, j])}
+
     masked = np.where(resolved, growth, -np.inf)
-    i, j = np.unravel_index(int(np.argmax(masked)), masked.shape)
-    return {"fastest": {"speed_kmh": float(3.6 * speeds[i]), "wavelength_m": float(wavelengths[j]),
-                        "frequency_Hz": float(speeds[i] / wavelengths[j]), "growth_per_passage": float(growth[i, j]),
-                        "resolved": bool(np.isfinite(masked[i, j]))},
+    fastest = np.unravel_index(int(np.argmax(masked)), masked.shape)
+    overall = np.unravel_index(int(np.nanargmax(growth)), growth.shape)
+    return {"fastest": point(*fastest) if np.any(resolved) else None, "fastest_of_all": point(*overall),
             "growing_resolved_points": int(np.sum(resolved & (growth > 0))),
             "resolved_points": int(np.sum(resolved)), "points": int(growth.size), "per_speed": per_speed}
 
@@ -59,9 +64,10 @@ def reading(paths: dict) -> dict:
 
 
 def fastest_options(path: Path) -> str:
-    """`--speeds-kmh V --wavelengths L` of the fastest resolved point over both rails of a map."""
+    """`--speeds-kmh V --wavelengths L` of the fastest point over both rails of a map, resolved or not (on a
+    short analysed rail most points are not: the grid check asks whether the largest rate keeps its sign)."""
     rails = reading({"map": path})["map"]
-    best = max(rails.values(), key=lambda r: r["fastest"]["growth_per_passage"])["fastest"]
+    best = max(rails.values(), key=lambda r: r["fastest_of_all"]["growth_per_passage"])["fastest_of_all"]
     return f"--speeds-kmh {best['speed_kmh']!r} --wavelengths {best['wavelength_m']!r}"
 
 
