@@ -128,10 +128,11 @@ def test_load_spectrum_dips_where_the_two_wheel_phase_condition_puts_them(params
     """The dips of the first wheel's load spectrum with / without the second, 2.5 m apart at rest (the
     simulation above: 238, 322 and 831 Hz), against the two-wheel model of two_wheel_ratio, computed from
     the track's receptances and the quarter cars, not from the time integration. Each simulated dip between
-    200 and 1000 Hz lies within 2 % of one of the model's (the spectrum's bins are 2.3 Hz, 1 % at 238 Hz; the
-    Zhai integration's phase error and the Hertz spring's linearisation about a 1 um bump are smaller), and
-    the model's dips are as many. A reviewer's model with the foundation smeared per metre put them at 231,
-    307 and 815 Hz (1.2-2.0 % low, docs/dynamics.md)."""
+    200 and 1000 Hz lies within 1 % of one of the model's (the spectrum's bins are 2.3 Hz apart, a dip is
+    placed to half a bin, 0.5 % at 238 Hz; the Zhai integration's phase error and the Hertz spring's
+    linearisation about a 1 um bump are smaller), and the model's dips are as many: measured 237.5 / 322.0 /
+    830.5 Hz against 238.4 / 321.8 / 831.0 (0.4 % at most). A reviewer's model with the foundation smeared per
+    metre put them at 231, 307 and 815 Hz (1.2-2.0 % low, docs/dynamics.md)."""
     x = params.sleeper_positions_m[50] + 0.3  # where _spectrum_ratio stands the wheels
     f, ratio, _ = _spectrum_ratio(params, 2.5)
     band = (f > 200.0) & (f < 1000.0)
@@ -140,7 +141,7 @@ def test_load_spectrum_dips_where_the_two_wheel_phase_condition_puts_them(params
     predicted = _dips(fine, two_wheel_ratio(params, fine, [x, x - 2.5]))
     assert len(simulated) >= 3 and len(predicted) == len(simulated), (simulated, predicted)
     for dip in simulated:
-        assert min(abs(p / dip - 1.0) for p in predicted) < 0.02, (dip, predicted)
+        assert min(abs(p / dip - 1.0) for p in predicted) < 0.01, (dip, predicted)
 
 
 def _wear_data(positions, length_m=0.04):
