@@ -124,6 +124,7 @@ def _dips(f, ratio, depth=0.995):
             and ratio[i] < depth]
 
 
+@pytest.mark.slow
 def test_load_spectrum_dips_where_the_two_wheel_phase_condition_puts_them(params):
     """The dips of the first wheel's load spectrum with / without the second, 2.5 m apart at rest (the
     simulation above: 238, 322 and 831 Hz), against the two-wheel model of two_wheel_ratio, computed from
@@ -212,6 +213,7 @@ def _free_scenario(positions, length_m=0.04, **extra):
     return scenario_from_dict({**_wear_data(positions, length_m), "wheelset": dict(FREE), **extra})
 
 
+@pytest.mark.slow
 def test_far_apart_free_wheelsets_each_move_and_wear_as_one_does(params):
     """Two free wheelsets 19.8 m apart (beyond the rail's decay length, as the prescribed test above), each
     turning on its own with 2 kN m of traction on the paper's curve: each wheelset's twist and wheel rates,
@@ -235,6 +237,7 @@ def test_far_apart_free_wheelsets_each_move_and_wear_as_one_does(params):
             assert abs(two.wear_depth_m[2 * a + rail].sum() / one.wear_depth_m[rail].sum() - 1.0) < 0.01, (a, rail)
 
 
+@pytest.mark.slow
 def test_each_driven_wheelset_of_a_bogie_carries_its_drive_torque(tmp_path):
     """Two free wheelsets 2.5 m apart (coupled through both rails) on smooth tangent track, each driven at
     4 kN m (0.154 of mu N per wheel): in steady rolling each axle's r_1 Fx_1 + r_2 Fx_2 (mean creep forces,
@@ -299,6 +302,7 @@ def test_a_two_axle_run_works_end_to_end(tmp_path):
     assert runner.invoke(app, ["roughness", str(out), "--wheel", "3", "--json"]).exit_code == 0
 
 
+@pytest.mark.slow
 def test_a_two_axle_free_wheelset_run_works_end_to_end(tmp_path):
     """run, info, plot and export of two free wheelsets 2.5 m apart on both rails: wheels 1-4, the axle
     axis of the twist (axles 1 and 2), `info` one row per passage and wheelset, `export --what load` of
@@ -339,6 +343,7 @@ def test_a_two_axle_free_wheelset_run_works_end_to_end(tmp_path):
     np.testing.assert_array_equal(rate, r["angular_velocity_change_rad_per_s"][1, 2])
 
 
+@pytest.mark.slow
 def test_far_apart_wheelsets_grow_the_rail_twice_what_one_does(tmp_path, client):
     """A growth map of two wheelsets 19.8 m apart (beyond the rail's static decay length) against one
     wheelset's, one rail, the Sec. 4.1 track shortened (0.3 m of rail on 11 x 11 elements of 1.6 mm, wear
