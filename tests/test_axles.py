@@ -14,6 +14,7 @@ from corrugate.runner.simulation import Simulation
 from corrugate.scenario.loading import scenario_from_dict
 from corrugate.scenario.parameter_sets import load_parameter_set
 from corrugate.support.errors import InputError
+from dask_cluster import client, scheduler_address  # noqa: F401 - the session's cluster
 
 SPEED = 22.222
 STEP = 0.8e-3
@@ -96,14 +97,66 @@ def test_load_spectrum_changes_where_half_wavelengths_fit_the_spacing(params):
     assert np.median(coupling[band]) > 0.05
 
 
-def _wear_scenario(positions, length_m=0.04):
-    return scenario_from_dict({
+def two_wheel_ratio(params, frequencies_Hz, positions_m):
+    """|P1 with the second wheel / P1 alone| of two wheels on the rail at positions_m, the first excited by
+    an irregularity r under it (the phase condition of the dips): each wheel its quarter car (Mw, then Kc,
+    Cc to Mc) on the linearised Hertz spring k_H at the static load, the rail the track's receptances
+    alpha_qp (point and transfer at the axle spacing, receptance.transfer_receptances). With the wheel's
+    dynamic stiffness D_w (u = -P / D_w) the contact forces solve (a + alpha) P = -r, a = 1/k_H + 1/D_w, so
+    P1 / P1 alone = 1 / (1 - q), q = alpha_12 alpha_21 / ((a + alpha_11)(a + alpha_22)): the first wheel's load
+    dips where q is most nearly real and negative, 2 arg(alpha_12) - arg(a + alpha_11) - arg(a + alpha_22) = pi."""
+    from corrugate.physics.dynamics.model import contact_stiffness_N_per_m
+    from corrugate.physics.dynamics.receptance import transfer_receptances
+
+    alpha = transfer_receptances(params, frequencies_Hz, positions_m)
+    omega = 2.0 * np.pi * np.asarray(frequencies_Hz)
+    spring = params.suspension_stiffness_N_per_m + 1j * omega * params.suspension_damping_N_s_per_m
+    body = params.car_body_mass_kg * omega ** 2
+    wheel = -params.wheel_mass_kg * omega ** 2 - spring * body / (spring - body)
+    a = 1.0 / contact_stiffness_N_per_m(params, params.static_wheel_load_N) + 1.0 / wheel
+    q = alpha[0, 1] * alpha[1, 0] / ((a + alpha[0, 0]) * (a + alpha[1, 1]))
+    return np.abs(1.0 / (1.0 - q))
+
+
+def _dips(f, ratio, depth=0.995):
+    """The frequencies of the local minima of `ratio` below `depth` (at least 0.5 % deep)."""
+    return [float(f[i]) for i in range(1, f.size - 1) if ratio[i] < ratio[i - 1] and ratio[i] < ratio[i + 1]
+            and ratio[i] < depth]
+
+
+@pytest.mark.slow
+def test_load_spectrum_dips_where_the_two_wheel_phase_condition_puts_them(params):
+    """The dips of the first wheel's load spectrum with / without the second, 2.5 m apart at rest (the
+    simulation above: 238, 322 and 831 Hz), against the two-wheel model of two_wheel_ratio, computed from
+    the track's receptances and the quarter cars, not from the time integration. Each simulated dip between
+    200 and 1000 Hz lies within 1 % of one of the model's (the spectrum's bins are 2.3 Hz apart, a dip is
+    placed to half a bin, 0.5 % at 238 Hz; the Zhai integration's phase error and the Hertz spring's
+    linearisation about a 1 um bump are smaller), and the model's dips are as many: measured 237.5 / 322.0 /
+    830.5 Hz against 238.4 / 321.8 / 831.0 (0.4 % at most). A reviewer's model with the foundation smeared per
+    metre put them at 231, 307 and 815 Hz (1.2-2.0 % low, docs/dynamics.md)."""
+    x = params.sleeper_positions_m[50] + 0.3  # where _spectrum_ratio stands the wheels
+    f, ratio, _ = _spectrum_ratio(params, 2.5)
+    band = (f > 200.0) & (f < 1000.0)
+    simulated = _dips(f[band], ratio[band])
+    fine = np.arange(200.0, 1000.0, 0.25)
+    predicted = _dips(fine, two_wheel_ratio(params, fine, [x, x - 2.5]))
+    assert len(simulated) >= 3 and len(predicted) == len(simulated), (simulated, predicted)
+    for dip in simulated:
+        assert min(abs(p / dip - 1.0) for p in predicted) < 0.01, (dip, predicted)
+
+
+def _wear_data(positions, length_m=0.04):
+    return {
         "name": "axles", "passages": 1,
         "rail": {"analysed_length_m": length_m, "run_in_length_m": 0.3},
         "contact": {"elements_x": 11, "elements_y": 11, "element_length_m": 1.6e-3, "element_width_m": 1.6e-3},
         "vehicle": {"axle_positions_m": positions},
         "irregularities": [{"kind": "periodic", "wavelength_m": 0.02, "amplitude_m": 0.5e-6}],
-    })
+    }
+
+
+def _wear_scenario(positions, length_m=0.04):
+    return scenario_from_dict(_wear_data(positions, length_m))
 
 
 def test_far_apart_wheelsets_wear_the_rail_twice_what_one_does(params):
@@ -146,19 +199,79 @@ def test_axle_span_must_fit_on_the_model_rail():
     assert error.value.field == "vehicle.axle_positions_m"
 
 
-def test_several_axles_need_the_track_model_and_prescribed_rotation():
-    for extra in ({"dynamics": {"model": "prescribed"}},
-                  {"wheelset": {"rails": "both", "rotation": "free"}}):
-        with pytest.raises(InputError) as error:
-            scenario_from_dict({"vehicle": {"axle_positions_m": [0.0, 2.5]}, **extra})
-        assert error.value.field == "vehicle.axle_positions_m"
+def test_several_axles_need_the_track_model():
+    with pytest.raises(InputError) as error:
+        scenario_from_dict({"vehicle": {"axle_positions_m": [0.0, 2.5]}, "dynamics": {"model": "prescribed"}})
+    assert error.value.field == "vehicle.axle_positions_m"
+
+
+FREE = {"rails": "both", "rotation": "free", "drive_torque_N_m": 2000.0}
+
+
+def _free_scenario(positions, length_m=0.04, **extra):
+    """The wear scenario above with a free wheelset at each position (FREE: 2 kN m of traction each)."""
+    return scenario_from_dict({**_wear_data(positions, length_m), "wheelset": dict(FREE), **extra})
+
+
+@pytest.mark.slow
+def test_far_apart_free_wheelsets_each_move_and_wear_as_one_does(params):
+    """Two free wheelsets 19.8 m apart (beyond the rail's decay length, as the prescribed test above), each
+    turning on its own with 2 kN m of traction on the paper's curve: each wheelset's twist and wheel rates,
+    its wheels' creep forces and wear are those of a one-wheelset run within 1 % (the issue's figure for the
+    far-apart wear; what is left is the e^(-beta d) < 1e-10 coupling, the trailing wheelset's longer run-in
+    and the nanometres the leading one wore: measured, the trailing wheelset's rates 0.19 % off at most, the
+    twist, Fx and wear within 0.03 %). The axle axis of the twist holds each wheelset's own motion."""
+    one = next(Simulation(_free_scenario([0.0])).passages())
+    two = next(Simulation(_free_scenario([0.0, 19.8])).passages())
+    assert one.axle_twist_rad.shape == (1, one.load_N.shape[1]) and two.axle_twist_rad.shape == (2, one.load_N.shape[1])
+
+    def close(mine, alone):
+        return np.max(np.abs(mine - alone)) / np.max(np.abs(alone)) < 0.01
+
+    for a in range(2):
+        wheels = slice(2 * a, 2 * a + 2)
+        assert close(two.axle_twist_rad[a], one.axle_twist_rad[0]), a
+        assert close(two.angular_velocity_change_rad_per_s[wheels], one.angular_velocity_change_rad_per_s), a
+        assert close(two.creep_force_N[wheels, :, 0], one.creep_force_N[:, :, 0]), a
+        for rail in range(2):
+            assert abs(two.wear_depth_m[2 * a + rail].sum() / one.wear_depth_m[rail].sum() - 1.0) < 0.01, (a, rail)
+
+
+@pytest.mark.slow
+def test_each_driven_wheelset_of_a_bogie_carries_its_drive_torque(tmp_path):
+    """Two free wheelsets 2.5 m apart (coupled through both rails) on smooth tangent track, each driven at
+    4 kN m (0.154 of mu N per wheel): in steady rolling each axle's r_1 Fx_1 + r_2 Fx_2 (mean creep forces,
+    as `info` gives it per wheelset) is its drive torque (J_1 omega_1' + J_2 omega_2' = T - r.Fx, the twist
+    cancels). Over the passage the mean of T - r.Fx is J (d omega_1 + d omega_2) / t of its wheels' rate
+    changes: measured under 1.4e-5 rad/s each over t = 3.6 ms, about 0.5 N m or 1.3e-4 of T (the balance
+    itself measured 1.3e-5 and 1.7e-4 off), so the bound is 1e-3. Each wheel carries half (equal wheels on
+    equal rails), 1 %."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from corrugate.cli.app import app
+    from corrugate.runner.simulation import run
+
+    data = _wear_data([0.0, 2.5], length_m=0.08)
+    data.pop("irregularities")
+    data["wheelset"] = {**FREE, "drive_torque_N_m": 4000.0}
+    data["creepage"] = {"longitudinal": 0.0, "lateral": 0.0, "spin_per_m": 0.0, "contact_angle_deg": 0.0,
+                        "rolling_radius_m": 0.42}
+    path = run(scenario_from_dict(data), tmp_path / "driven.h5")
+    info = json.loads(CliRunner().invoke(app, ["info", str(path), "--json"]).output)
+    rows = info["wheelset"]["passages"]
+    assert [(p["passage"], p["axle"]) for p in rows] == [(1, 1), (1, 2)]
+    for p in rows:
+        assert abs(p["torque_balance_N_m"] / 4000.0 - 1.0) < 1e-3, p
+        assert abs(0.42 * p["mean_creep_force_x_N"][0] / 2000.0 - 1.0) < 0.01, p  # equal wheels share it
 
 
 def test_a_two_axle_run_works_end_to_end(tmp_path):
     """run, info, plot, export and roughness on a bogie's two wheelsets on rail 1: wheels 1 and 3 (2 (a - 1) +
     r), their rail and wheelset in the file and in `info`; the rail's surface after each passage is the same
-    for both wheels and carries both wheels' wear (exact: a sum of the stored arrays); growth refused in
-    one line (exit 2)."""
+    for both wheels and carries both wheels' wear (exact: a sum of the stored arrays). (growth: the test of
+    the bogie's growth map below.)"""
     import json
 
     import yaml
@@ -187,6 +300,89 @@ def test_a_two_axle_run_works_end_to_end(tmp_path):
     assert runner.invoke(app, ["plot", str(out), "depth", "--wheel", "3", "-o", str(tmp_path / "d.png")]).exit_code == 0
     assert runner.invoke(app, ["export", str(out), "--wheel", "3"]).exit_code == 0
     assert runner.invoke(app, ["roughness", str(out), "--wheel", "3", "--json"]).exit_code == 0
-    growth = runner.invoke(app, ["growth", str(scenario), "--speeds", "20", "--wavelengths", "0.02",
-                                 "-o", str(tmp_path / "g.h5")])
-    assert growth.exit_code == 2 and "vehicle.axle_positions_m" in growth.output
+
+
+@pytest.mark.slow
+def test_a_two_axle_free_wheelset_run_works_end_to_end(tmp_path):
+    """run, info, plot and export of two free wheelsets 2.5 m apart on both rails: wheels 1-4, the axle
+    axis of the twist (axles 1 and 2), `info` one row per passage and wheelset, `export --what load` of
+    wheel 3 its rate and its own axle's twist (the stored numbers, exact), and a resumed run equal to an
+    uninterrupted one (exact: each passage starts afresh from the settled rotation)."""
+    import csv
+    import io
+    import json
+
+    import yaml
+    from typer.testing import CliRunner
+
+    from corrugate import open_results
+    from corrugate.cli.app import app
+
+    scenario = tmp_path / "free_bogie.yaml"
+    scenario.write_text(yaml.safe_dump({**_wear_data([0.0, 2.5]), "passages": 2, "wheelset": dict(FREE)}))
+    out, part = tmp_path / "free_bogie.h5", tmp_path / "part.h5"
+    runner = CliRunner()
+    assert runner.invoke(app, ["run", str(scenario), "-o", str(out)]).exit_code == 0
+    assert runner.invoke(app, ["run", str(scenario), "-o", str(part), "--passages", "1"]).exit_code == 0
+    assert runner.invoke(app, ["run", str(scenario), "-o", str(part), "--resume"]).exit_code == 0
+    r, resumed = open_results(out), open_results(part)
+    assert r.wheels == (1, 2, 3, 4) and r["axle_twist_rad"].shape == (2, 2, r["load_N"].shape[-1])
+    for name in ("axle_twist_rad", "angular_velocity_change_rad_per_s", "wear_depth_m"):
+        np.testing.assert_array_equal(resumed[name], r[name])
+    info = json.loads(runner.invoke(app, ["info", str(out), "--json"]).output)
+    assert [(p["passage"], p["axle"]) for p in info["wheelset"]["passages"]] == [(1, 1), (1, 2), (2, 1), (2, 2)]
+    assert info["wheelset"]["passages"][3]["mean_axle_twist_rad"] == pytest.approx(np.mean(r["axle_twist_rad"][1, 1]))
+    text = runner.invoke(app, ["info", str(out)]).output
+    assert " axle " in text.splitlines()[[i for i, line in enumerate(text.splitlines()) if "free wheelset" in line][0] + 2]
+    assert runner.invoke(app, ["plot", str(out), "load", "--wheel", "3", "-o", str(tmp_path / "l.png")]).exit_code == 0
+    exported = runner.invoke(app, ["export", str(out), "--what", "load", "--wheel", "3"])
+    rows = list(csv.DictReader(io.StringIO(exported.output)))
+    twist = np.array([float(row["axle_twist_rad"]) for row in rows if row["passage"] == "2"])
+    rate = np.array([float(row["angular_velocity_change_rad_per_s"]) for row in rows if row["passage"] == "2"])
+    np.testing.assert_array_equal(twist, r["axle_twist_rad"][1, 1])
+    np.testing.assert_array_equal(rate, r["angular_velocity_change_rad_per_s"][1, 2])
+
+
+@pytest.mark.slow
+def test_far_apart_wheelsets_grow_the_rail_twice_what_one_does(tmp_path, client):
+    """A growth map of two wheelsets 19.8 m apart (beyond the rail's static decay length) against one
+    wheelset's, one rail, the Sec. 4.1 track shortened (0.3 m of rail on 11 x 11 elements of 1.6 mm, wear
+    scale S = 100), 40 and 100 mm at 22.222 m/s. The bogie's H is formed from both wheels' wear on the
+    rail; if the wheelsets do not interact, H_bogie = H + H (1 + H / S) = 2 H + H^2 / S (the trailing
+    wheelset runs over the probe plus one real passage's wear of the leading one, H Z / S, and its wear
+    answers that linearly), within 1 %: measured 0.12 and 0.25 % off with 3 m of run-in. The run-in is 3 m
+    because the one-wheelset passage's start transient is still in the analysed rail after 0.5 m (13 % of
+    the probe's load fluctuation at 40 mm, which the trailing wheelset, starting 19.8 m earlier, does not
+    have: H_bogie was then 0.5 and 0.8 % off). The rates per MGT count both axles of a passage
+    (axles_per_passage 2): the same dB per MGT within the same 1 %; `corrugate growth` and `info` on the
+    bogie's map run and name it."""
+    import json
+
+    import yaml
+    from typer.testing import CliRunner
+
+    from corrugate.cli.app import app
+    from corrugate.studies.growth import growth_map
+
+    track = {"name": "growth", "passages": 1, "wear": {"scale": 100}, "dynamics": {"parameter_set": "jin2005_fig5"},
+             "rail": {"analysed_length_m": 0.3, "run_in_length_m": 3.0, "ends_seen_by_dynamics": "held"},
+             "contact": {"elements_x": 11, "elements_y": 11, "element_length_m": 1.6e-3, "element_width_m": 1.6e-3}}
+    speeds, wavelengths = [22.222], [0.04, 0.1]
+    one = growth_map(scenario_from_dict(track), speeds, wavelengths, client, checks=())
+    bogie = {**track, "vehicle": {"axle_positions_m": [0.0, 19.8]}}
+    two = growth_map(scenario_from_dict(bogie), speeds, wavelengths, client, checks=())
+    h = one.ratio
+    assert np.all(np.abs(h) / (2 * 100) < 1e-4)  # the H^2 / S term: far below the tolerance
+    np.testing.assert_array_less(np.abs(two.ratio / (2 * h + h ** 2 / 100) - 1.0), 0.01)
+    assert two.axles == 2 and two.summary()["axles_per_passage"] == 2
+    np.testing.assert_allclose(two.real_terms["growth_dB_per_mgt"], one.real_terms["growth_dB_per_mgt"], rtol=0.01)
+    scenario = tmp_path / "bogie.yaml"
+    scenario.write_text(yaml.safe_dump(bogie))
+    out = tmp_path / "bogie_growth.h5"
+    runner = CliRunner()
+    done = runner.invoke(app, ["growth", str(scenario), "--speeds", "22.222", "--wavelengths", "0.04", "--checks",
+                               "none", "--scheduler", scheduler_address(client), "-o", str(out), "--no-progress"])
+    assert done.exit_code == 0, done.output
+    info = json.loads(runner.invoke(app, ["info", str(out), "--json"]).output)
+    assert info["axles_per_passage"] == 2
+    assert "passages of 2 wheelsets" in runner.invoke(app, ["info", str(out)]).output
