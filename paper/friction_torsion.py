@@ -348,7 +348,7 @@ def wear_passages(path: Path, baseline: Path | None = None) -> list[str]:
     dx = float(np.diff(r.x_m[:2])[0])
     w = json.loads(r.attrs["wheelset"])
     speed = float(r["speed_m_per_s"][0])
-    twist = np.asarray(r["axle_twist_rad"][0])
+    twist = np.asarray(r["axle_twist_rad"][0, 0])  # passage 1, axle 1
     step_s = float(np.diff(r["time_s"][0][:2])[0])
     fit = raw_fit({"twist_rad": (twist - twist[0]).tolist(), "length_m": twist.size * step_s * speed,
                    "speed_m_per_s": speed, "predicted_Hz": 45.0})

@@ -103,7 +103,7 @@ def test_a_seeded_twist_rate_is_the_passages_initial_state(tmp_path):
         assert np.ptp(seeded["axle_twist_rad"][k]) > 10 * np.ptp(plain["axle_twist_rad"][k])
     before, after = plain["angular_velocity_change_rad_per_s"][0, :, 0], seeded["angular_velocity_change_rad_per_s"][0, :, 0]
     assert abs(after.mean() - before.mean()) < 1e-12
-    assert abs(seeded["axle_twist_rad"][0, 0] - plain["axle_twist_rad"][0, 0]) < 1e-15
+    assert abs(seeded["axle_twist_rad"][0, 0, 0] - plain["axle_twist_rad"][0, 0, 0]) < 1e-15
     assert json.loads(seeded.attrs["wheelset"])["initial_twist_rate_rad_per_s"] == seed
     assert "initial_twist_rate_rad_per_s" not in json.loads(plain.attrs["wheelset"])
     assert "initial_twist_rate_rad_per_s" not in free_scenario().to_yaml()
