@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: help venv demo lint test test-fast bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale \
 	boundary-readings boundary-data dipped-weld receptance both-rails free-wheelset-sec41 free-wheelset-sec42 \
-	free-wheelset-dip growth growth-free-wheelset growth-free-wheelset-check growth-free-wheelset-tangent site converged-growth
+	free-wheelset-dip growth growth-free-wheelset growth-free-wheelset-check growth-free-wheelset-tangent site converged-growth growth-claims
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -375,6 +375,14 @@ grid-convergence: | $(BIN)/corrugate $(CHECKS) ## frictional power and work on 2
 converged-growth: | $(BIN)/corrugate $(CHECKS) ## the tangent growth point on explicit and converged grids (docs/growth.md)
 	$(BIN)/python -m paper.converged_growth -o $(CHECKS)/converged_growth.json
 	@echo "wrote $(CHECKS)/converged_growth.json"
+
+# --- the docs' growth claims on grid ladders (issue 23 item 5, docs/growth.md): each claim of
+# paper/grid_ladder.py's CLAIMS on explicit grids of 0.8, 0.4 (and 0.2) mm along x, two analysed lengths or
+# b0 and b0/2, one after the other on one worker (about 1.5 h on an idle 2-core machine)
+.PHONY: growth-claims
+growth-claims: | $(BIN)/corrugate ## the docs' growth claims on grid ladders, one JSON per claim (docs/growth.md)
+	$(BIN)/python -m paper.grid_ladder --claim all --workers 1 -o runs/claims
+	$(BIN)/python -m paper.grid_ladder --table runs/claims/*.json
 
 # --- friction characteristics with the free wheelset (issues 16 and 17, docs/friction.md): the dipped weld
 # under Coulomb 0.3, the falling law, a modifier's rising law and Coulomb 0.1, on both rails with prescribed

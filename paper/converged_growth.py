@@ -31,6 +31,7 @@ from corrugate.runner.engine import dask_client
 from corrugate.scenario.loading import scenario_from_dict
 from corrugate.studies.growth import DEFAULT_PROBE_AMPLITUDE_M, growth_map
 from corrugate.support.atomic import write_or_print
+from paper.grid_ladder import on_grid
 
 #: the creepage 4 kN m of drive torque settles at on the paper's tangent contact (docs/growth.md)
 TANGENT_XI = -3.4747e-4
@@ -42,18 +43,18 @@ PATCH_ELEMENTS = 21
 
 def scenario(grid: str, length_m: float):
     """The tangent point on `grid` (an element length in mm along x, or "converged") over `length_m`."""
-    contact: dict = {}
-    if grid == "converged":
-        contact["grid"] = "converged"
-    else:
-        dx = float(grid) * 1e-3
-        contact.update(element_length_m=dx, elements_x=round(PATCH_ELEMENTS * PAPER_DX_M / dx))
-    return scenario_from_dict({
+    data = {
         "name": f"tangent_prescribed_{grid}", "passages": 1,
         "rail": {"analysed_length_m": length_m, "ends_seen_by_dynamics": "continued"},
-        "wear": {"scale": 100}, "dynamics": {"parameter_set": "jin2005_fig5"}, "contact": contact,
+        "wear": {"scale": 100}, "dynamics": {"parameter_set": "jin2005_fig5"}, "contact": {},
         "creepage": {"longitudinal": TANGENT_XI, "lateral": 0.0, "spin_per_m": 0.0, "contact_angle_deg": 0.0},
-    })
+    }
+    if grid == "converged":
+        data["contact"]["grid"] = "converged"
+    else:
+        data = on_grid(data, grid, PAPER_DX_M, PATCH_ELEMENTS, length_m)
+        data["name"] = f"tangent_prescribed_{grid}"
+    return scenario_from_dict(data)
 
 
 def measure(grids, lengths, wavelengths, workers: int, half_probe: bool = True) -> list[dict]:

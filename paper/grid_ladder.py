@@ -1,0 +1,302 @@
+"""A growth point's convergence table: any growth scenario on a ladder of explicit contact grids, analysed
+lengths and probe amplitudes (docs/growth.md, the free wheelset's and the tangent maps' sections).
+
+    python -m paper.grid_ladder SCENARIO.yaml --speeds-kmh 60 --wavelengths 0.0639 -o runs/x.json
+        [--grids 0.8,0.4,0.2] [--lengths 0.6,0.3] [--no-half-probe] [--workers 1]
+    python -m paper.grid_ladder --claim curve_60kmh_63.9mm -o runs/claims/curve_60kmh_63.9mm.json
+    make growth-claims                         (every claim of CLAIMS, one after the other)
+
+A grid is the element length along x in mm: elements_x is scaled so that the grid keeps the scenario's
+extent along x (0.8 -> 0.4 -> 0.2 mm doubles elements_x), elements_y and the element width are the
+scenario's (the slip zone converges with the element length along the rolling direction, issue 23). For
+each grid and analysed length one growth map (studies/growth.py) of the speeds and wavelengths: the
+settled growth per passage at b0 (the paper's 0.5 um) and, on the first length, at b0 / 2, the whole
+interior's value, where the settled part starts and the map's verdict (judged on the amplitude check on
+the first length and on the free length check, the first 2/3 of the same rail, on every length). For two
+rails, per rail (the in-phase probe) and the rail pair's modes (the single-rail probes at b0:
+mode_growth_per_passage with each mode's share on rail 1). Prints a table and writes every map's
+`corrugate growth --json` summary with the grid, the length and the map's CPU and wall time and the
+machine's load.
+
+The verdict of the ladder (`ladder_verdict`): a rate is "grows" or "levels" only if its sign is the same
+on every grid, length and amplitude run, else "unresolved" with the spread of the values.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from corrugate.analysis.growth_estimate import growth_of
+from corrugate.runner.engine import dask_client
+from corrugate.scenario.loading import load_scenario, scenario_from_dict
+from corrugate.studies.growth import DEFAULT_PROBE_AMPLITUDE_M, growth_map
+from corrugate.support.atomic import write_or_print
+from corrugate.support.errors import InputError
+
+ROOT = Path(__file__).resolve().parent.parent
+GROWTH = ROOT / "configs" / "growth"
+
+#: the free wheelset's defaults before issue 23 (J per wheel, c_t), with which docs/growth.md's free-wheelset
+#: maps and docs/friction.md's were measured: a claim of those maps is re-checked with them
+BEFORE_ISSUE_23 = {"wheelset.wheel_polar_inertia_kg_m2": 50.0, "wheelset.axle_torsional_damping_N_m_s_per_rad": 224.0}
+CURVE, TRACTION, BRAKING = (GROWTH / f"{name}.yaml" for name in
+                            ("sec4_1_track_free_wheelset", "tangent_free_wheelset_traction",
+                             "tangent_free_wheelset_braking"))
+FRICTION = ROOT / "configs" / "friction"
+
+#: the growth claims of the docs, each the ladder that re-checks it (make growth-claims runs them in order)
+CLAIMS = {
+    # docs/growth.md, The paper's curve, per rail: the map's largest rate (both rails), as measured (J 50) and
+    # with today's defaults, and the band's slow end (100 km/h, rail 2's largest there)
+    "curve_60kmh_63.9mm_J50": dict(scenario=CURVE, speeds_kmh=[60.0], wavelengths_m=[0.0639178],
+                                   grids=["0.8", "0.4", "0.2"], lengths_m=[0.6, 0.45], settings=BEFORE_ISSUE_23),
+    "curve_60kmh_63.9mm": dict(scenario=CURVE, speeds_kmh=[60.0], wavelengths_m=[0.0639178],
+                               grids=["0.8", "0.4", "0.2"], lengths_m=[0.6], settings={}),
+    "curve_100kmh_114mm_J50": dict(scenario=CURVE, speeds_kmh=[100.0], wavelengths_m=[0.114139],
+                                   grids=["0.8", "0.4", "0.2"], lengths_m=[0.6], settings=BEFORE_ISSUE_23),
+    # docs/growth.md, Tangent track with traction and braking: each map's largest point (60 km/h; 18.2 mm
+    # traction, 15 mm braking), as measured (J 50)
+    "tangent_traction_60kmh_18.2mm_J50": dict(scenario=TRACTION, speeds_kmh=[60.0], wavelengths_m=[0.0181982],
+                                              grids=["0.8", "0.4", "0.2"], lengths_m=[0.3, 0.15],
+                                              settings=BEFORE_ISSUE_23),
+    "tangent_braking_60kmh_15mm_J50": dict(scenario=BRAKING, speeds_kmh=[60.0], wavelengths_m=[0.015],
+                                           grids=["0.8", "0.4", "0.2"], lengths_m=[0.3], settings=BEFORE_ISSUE_23),
+    # docs/friction.md, Growth rates: one wheel, prescribed creepage, 80 km/h, the slowest-levelling Sec. 4.1
+    # wavelength (186.96 mm) under each law
+    **{f"friction_{law}_80kmh_187mm": dict(scenario=FRICTION / f"sec4_1_track_{law}.yaml", speeds_kmh=[80.0],
+                                           wavelengths_m=[0.18696], grids=["0.8", "0.4"], lengths_m=[0.6],
+                                           settings={}) for law in ("coulomb03", "falling", "rising", "low01")},
+    # docs/friction.md, the free wheelset's growth rates under the laws: the largest growing points (rail 2),
+    # as measured (J 50)
+    "friction_free_rising_60kmh_138.5mm_J50": dict(scenario=FRICTION / "sec4_1_track_free_rising.yaml",
+                                                   speeds_kmh=[60.0], wavelengths_m=[0.138475],
+                                                   grids=["0.8", "0.4"], lengths_m=[0.6], settings=BEFORE_ISSUE_23),
+    "friction_free_falling_60kmh_63.9mm_J50": dict(scenario=FRICTION / "sec4_1_track_free_falling.yaml",
+                                                   speeds_kmh=[60.0], wavelengths_m=[0.0639178],
+                                                   grids=["0.8", "0.4"], lengths_m=[0.6], settings=BEFORE_ISSUE_23),
+}
+
+
+def with_settings(data: dict, settings: dict) -> dict:
+    """`data` with each dotted key of `settings` (e.g. wheelset.wheel_polar_inertia_kg_m2) set to its value."""
+    data = json.loads(json.dumps(data))
+    for key, value in settings.items():
+        *parents, last = key.split(".")
+        node = data
+        for part in parents:
+            node = node.setdefault(part, {})
+        node[last] = value
+    return data
+
+
+def on_grid(data: dict, grid: str, base_dx_m: float, base_nx: int, length_m: float) -> dict:
+    """The scenario mapping `data` on elements of `grid` mm along x (the extent along x of base_nx elements
+    of base_dx_m kept; elements_y and the width untouched) over `length_m` of analysed rail."""
+    dx = float(grid) * 1e-3
+    data = json.loads(json.dumps(data))
+    data.setdefault("contact", {}).update(element_length_m=dx, elements_x=round(base_nx * base_dx_m / dx))
+    data.setdefault("rail", {})["analysed_length_m"] = length_m
+    data["name"] = f"{data.get('name') or 'ladder'}_{grid}mm_{length_m:g}m"
+    return data
+
+
+def measure(scenario_path, speeds_m_per_s, wavelengths_m, grids, lengths_m, workers: int,
+            half_probe: bool = True, settings: dict | None = None) -> list[dict]:
+    """One entry per grid and analysed length: the map's JSON summary, its b0 / 2 growth and its cost
+    (`settings`: dotted keys of the scenario set first, with_settings)."""
+    base = load_scenario(scenario_path)
+    data, base_dir = with_settings(base.canonical(), settings or {}), base._base_dir
+    entries = []
+    with dask_client(workers) as client:
+        for grid in grids:
+            for n, length in enumerate(lengths_m):
+                checks = ("amplitude", "length") if n == 0 and half_probe else ("length",)
+                scenario = scenario_from_dict(on_grid(data, grid, base.contact.element_length_m,
+                                                      base.contact.elements_x, length), base_dir=base_dir)
+                wall, cpu = time.perf_counter(), os.times()
+                result = growth_map(scenario, list(speeds_m_per_s), list(wavelengths_m), client, checks=checks)
+                after = os.times()
+                half = growth_of(result.ratio_half_probe) if "amplitude" in checks else None
+                entries.append({"grid_mm": grid, "elements_x": scenario.contact.elements_x,
+                                "elements_y": scenario.contact.elements_y, "analysed_length_m": length,
+                                "probe_amplitude_m": DEFAULT_PROBE_AMPLITUDE_M, "summary": result.summary(),
+                                "growth_half_probe": None if half is None else _finite(half),
+                                "wall_s": round(time.perf_counter() - wall, 1),
+                                "cpu_s_this_process": round(after.user - cpu.user, 1),
+                                "load_average_1min": os.getloadavg()[0]})
+                print("\n".join(table_lines(entries[-1])), flush=True)
+    return entries
+
+
+def _finite(values) -> list:
+    """Nested lists with None where not finite (JSON has no NaN)."""
+    values = np.asarray(values, dtype=float)
+    return np.where(np.isfinite(values), values, None).tolist()
+
+
+def points(entry: dict):
+    """(label, speed index, wavelength index, rates) of an entry: per rail and per mode."""
+    s = entry["summary"]
+    growth = np.asarray(s["relative_growth_per_passage"], dtype=float)
+    half = entry["growth_half_probe"]
+    half = np.asarray(half, dtype=float).reshape(growth.shape) if half is not None else np.full(growth.shape, np.nan)
+    verdict = np.asarray(s["verdict"], dtype=object)
+    start = np.asarray(s["settled_start_m"], dtype=float)
+    if "wheel" not in s:
+        growth, half, verdict, start = growth[None], half[None], verdict[None], start[None]
+    for r in range(growth.shape[0]):
+        label = f"rail {r + 1}" if "wheel" in s else "rail"
+        for i, j in np.ndindex(*growth.shape[1:]):
+            yield label, i, j, growth[r, i, j], half[r, i, j], verdict[r, i, j], start[r, i, j]
+    if "mode_growth_per_passage" in s:
+        modes = np.asarray(s["mode_growth_per_passage"], dtype=float)
+        share = np.asarray(s["mode_rail_share"], dtype=float)  # (mode, wheel, speed, wavelength)
+        mode_verdict = np.asarray(s["mode_verdict"], dtype=object)
+        for k in range(modes.shape[0]):
+            for i, j in np.ndindex(*modes.shape[1:]):
+                yield (f"mode {k + 1} ({share[k, 0, i, j]:.2f} on rail 1)", i, j, modes[k, i, j], math.nan,
+                       mode_verdict[k, i, j], math.nan)
+
+
+def table_lines(entry: dict) -> list[str]:
+    """Markdown rows: grid, length, speed, wavelength, what, growth at b0, at b0 / 2, settled start, verdict."""
+    s = entry["summary"]
+    lines = []
+    for label, i, j, g, h, verdict, start in points(entry):
+        lines.append(f"| {entry['grid_mm']} mm ({entry['elements_x']} x {entry['elements_y']}) | "
+                     f"{entry['analysed_length_m']:g} m | {3.6 * s['speed_m_per_s'][i]:.4g} km/h | "
+                     f"{1e3 * s['wavelength_m'][j]:.1f} mm | {label} | {g:+.3g} | "
+                     f"{'' if not math.isfinite(h) else f'{h:+.3g}'} | "
+                     f"{'' if not math.isfinite(start) else f'{start:.2f} m'} | {verdict} | {entry['wall_s']:g} s |")
+    return lines
+
+
+def ladder_verdict(entries: list[dict]) -> list[str]:
+    """Per point (rail or mode, speed, wavelength): grows / levels if every grid, length and amplitude gives
+    that sign on a settled part of the rail, else unresolved, with the range of the settled values and the
+    count of those without a settled part (a rail's whole-interior rate, a mode's NaN)."""
+    values: dict = {}
+    for entry in entries:
+        for label, i, j, g, h, verdict, start in points(entry):
+            settled = math.isfinite(g) and (label.startswith("mode") or math.isfinite(start))
+            rates, unsettled = values.setdefault((label.split(" (")[0], i, j), ([], [0]))
+            if settled:
+                rates.extend(v for v in (g, h) if math.isfinite(v))
+            else:
+                unsettled[0] += 1
+    out = []
+    s = entries[0]["summary"]
+    for (label, i, j), (rates, unsettled) in values.items():
+        where = f"{3.6 * s['speed_m_per_s'][i]:.4g} km/h, {1e3 * s['wavelength_m'][j]:.1f} mm, {label}"
+        if rates and not unsettled[0] and all(r > 0 for r in rates):
+            word = "grows"
+        elif rates and not unsettled[0] and all(r < 0 for r in rates):
+            word = "levels"
+        else:
+            word = "unresolved"
+        spread = f"{min(rates):+.3g} .. {max(rates):+.3g} over {len(rates)} settled values" if rates else "none settled"
+        out.append(f"{where}: {word} ({spread}" + (f", {unsettled[0]} not settled)" if unsettled[0] else ")"))
+    return out
+
+
+def run(name: str, options) -> dict:
+    """One ladder: a claim of CLAIMS or the options' scenario, printed and returned as JSON."""
+    if name:
+        claim = CLAIMS[name]
+        scenario, speeds_kmh, wavelengths = claim["scenario"], claim["speeds_kmh"], claim["wavelengths_m"]
+        grids, lengths, settings = claim["grids"], claim["lengths_m"], claim["settings"]
+    else:
+        scenario, speeds_kmh = options.scenario, [float(v) for v in options.speeds_kmh.split(",")]
+        wavelengths = [float(v) for v in options.wavelengths.split(",")]
+        grids = [g.strip() for g in options.grids.split(",") if g.strip()]
+        lengths = [float(v) for v in options.lengths.split(",")]
+        settings = dict(_setting(text) for text in options.set)
+    if options.grids_only:
+        grids = [g.strip() for g in options.grids_only.split(",")]
+    print(f"{name or scenario} {json.dumps(settings)}\n| grid | analysed length | speed | wavelength | rate of | growth per passage, b0 | "
+          "b0 / 2 | settled from | verdict (b0) | wall |\n|---|---|---|---|---|---|---|---|---|---|", flush=True)
+    entries = measure(scenario, [v / 3.6 for v in speeds_kmh], wavelengths, grids, lengths, options.workers,
+                      not options.no_half_probe, settings)
+    verdict = ladder_verdict(entries)
+    print("\n".join(verdict), flush=True)
+    return {"claim": name, "scenario": str(scenario), "settings": settings, "entries": entries, "ladder_verdict": verdict}
+
+
+def _setting(text: str) -> tuple[str, object]:
+    """--set KEY=VALUE: the value as JSON (a number, true, a list), else the text."""
+    key, _, value = text.partition("=")
+    try:
+        return key.strip(), json.loads(value)
+    except json.JSONDecodeError:
+        return key.strip(), value.strip()
+
+
+def tables(paths: list[str]) -> str:
+    """The table rows and the ladder verdict of stored ladder JSON files, per claim (a claim run in parts,
+    --grids-only, is one ladder)."""
+    ladders: dict = {}
+    for path in paths:
+        stored = json.loads(Path(path).read_text())
+        key = stored["claim"] or f"{stored['scenario']} {json.dumps(stored['settings'])}"
+        ladders.setdefault(key, []).extend(stored["entries"])
+    lines = []
+    for key, entries in ladders.items():
+        lines += [key] + [line for entry in entries for line in table_lines(entry)] + ladder_verdict(entries) + [""]
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
+    parser.add_argument("scenario", nargs="?", help="a growth scenario YAML (or --claim)")
+    parser.add_argument("--claim", choices=sorted(CLAIMS) + ["all"], help="a ladder of CLAIMS (all: every one)")
+    parser.add_argument("-o", "--output", help="the JSON file (default: print it); with --claim all a folder")
+    parser.add_argument("--speeds-kmh", default="60")
+    parser.add_argument("--wavelengths", help="[m], comma-separated")
+    parser.add_argument("--grids", default="0.8,0.4,0.2", help="element lengths along x [mm], comma-separated")
+    parser.add_argument("--lengths", default="0.6,0.45", help="analysed lengths [m]; the first with the b0/2 probe")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="a scenario setting by dotted key, e.g. wheelset.wheel_polar_inertia_kg_m2=50")
+    parser.add_argument("--grids-only", help="with --claim: run only these of its grids (a ladder in parts)")
+    parser.add_argument("--no-half-probe", action="store_true", help="leave out the b0/2 probe")
+    parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--write-scenario", metavar="YAML",
+                        help="write the scenario on the first grid and length (with --set) to YAML and stop: the "
+                             "time-domain runs of a claim (corrugate run) on the same ladder")
+    parser.add_argument("--table", nargs="+", metavar="JSON", help="print the table and verdict of stored ladders")
+    options = parser.parse_args(argv)
+    try:
+        if options.table:
+            print(tables(options.table), end="")
+        elif options.write_scenario:
+            base = load_scenario(options.scenario)
+            data = on_grid(with_settings(base.canonical(), dict(_setting(t) for t in options.set)),
+                           options.grids.split(",")[0], base.contact.element_length_m, base.contact.elements_x,
+                           float(options.lengths.split(",")[0]))
+            scenario_from_dict(data, base_dir=base._base_dir)  # checked before it is written
+            Path(options.write_scenario).write_text(yaml.safe_dump(data, sort_keys=False))
+        elif options.claim == "all":
+            folder = Path(options.output or "runs/claims")
+            folder.mkdir(parents=True, exist_ok=True)
+            for name in CLAIMS:
+                write_or_print(json.dumps(run(name, options), indent=1) + "\n", str(folder / f"{name}.json"))
+        elif not options.claim and not (options.scenario and options.wavelengths):
+            parser.error("give a scenario and --wavelengths, or --claim")
+        else:
+            write_or_print(json.dumps(run(options.claim, options), indent=1) + "\n", options.output)
+    except InputError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
