@@ -110,9 +110,9 @@ def on_grid(data: dict, grid: str, base_dx_m: float, base_nx: int, length_m: flo
 
 
 def measure(scenario_path, speeds_m_per_s, wavelengths_m, grids, lengths_m, workers: int,
-            half_probe: bool = True, settings: dict | None = None) -> list[dict]:
+            half_probe: bool = True, settings: dict | None = None, done=None) -> list[dict]:
     """One entry per grid and analysed length: the map's JSON summary, its b0 / 2 growth and its cost
-    (`settings`: dotted keys of the scenario set first, with_settings)."""
+    (`settings`: dotted keys of the scenario set first, with_settings); `done(entries)` after each map."""
     base = load_scenario(scenario_path)
     data, base_dir = with_settings(base.canonical(), settings or {}), base._base_dir
     entries = []
@@ -123,10 +123,12 @@ def measure(scenario_path, speeds_m_per_s, wavelengths_m, grids, lengths_m, work
                 scenario = scenario_from_dict(on_grid(data, grid, base.contact.element_length_m,
                                                       base.contact.elements_x, length), base_dir=base_dir)
                 wall, cpu = time.perf_counter(), os.times()
-                result = growth_map(scenario, list(speeds_m_per_s), list(wavelengths_m), client, checks=checks)
+                result = growth_map(scenario, list(speeds_m_per_s), list(wavelengths_m), client, checks=checks,
+                                    progress=_progress(f"{grid} mm, {length:g} m", wall))
                 after = os.times()
                 half = growth_of(result.ratio_half_probe) if "amplitude" in checks else None
-                entries.append({"grid_mm": grid, "elements_x": scenario.contact.elements_x,
+                entries.append({"grid_mm": grid, "elements_x": scenario.contact.elements_x, "settings": settings or {},
+                                "run_in_length_m": scenario.rail.run_in_length_m,
                                 "elements_y": scenario.contact.elements_y, "analysed_length_m": length,
                                 "probe_amplitude_m": DEFAULT_PROBE_AMPLITUDE_M, "summary": result.summary(),
                                 "growth_half_probe": None if half is None else _finite(half),
@@ -134,7 +136,17 @@ def measure(scenario_path, speeds_m_per_s, wavelengths_m, grids, lengths_m, work
                                 "cpu_s_this_process": round(after.user - cpu.user, 1),
                                 "load_average_1min": os.getloadavg()[0]})
                 print("\n".join(table_lines(entries[-1])), flush=True)
+                if done is not None:
+                    done(entries)
     return entries
+
+
+def _progress(what: str, since: float):
+    """A growth_map progress callback: one line on stderr per passage done, with the seconds since `since`."""
+    def report(done: int, total: int, *_) -> None:
+        print(f"  {what}: passage {done} of {total} after {time.perf_counter() - since:.0f} s", file=sys.stderr,
+              flush=True)
+    return report
 
 
 def _finite(values) -> list:
@@ -173,11 +185,17 @@ def table_lines(entry: dict) -> list[str]:
     lines = []
     for label, i, j, g, h, verdict, start in points(entry):
         lines.append(f"| {entry['grid_mm']} mm ({entry['elements_x']} x {entry['elements_y']}) | "
-                     f"{entry['analysed_length_m']:g} m | {3.6 * s['speed_m_per_s'][i]:.4g} km/h | "
+                     f"{entry['analysed_length_m']:g} m{_run_in(entry)} | {3.6 * s['speed_m_per_s'][i]:.4g} km/h | "
                      f"{1e3 * s['wavelength_m'][j]:.1f} mm | {label} | {g:+.3g} | "
                      f"{'' if not math.isfinite(h) else f'{h:+.3g}'} | "
                      f"{'' if not math.isfinite(start) else f'{start:.2f} m'} | {verdict} | {entry['wall_s']:g} s |")
     return lines
+
+
+def _run_in(entry: dict) -> str:
+    """The run-in where it is not the default 1 m (`--set rail.run_in_length_m=...`)."""
+    run_in = entry.get("run_in_length_m", 1.0)
+    return "" if run_in == 1.0 else f" after {run_in:g} m run-in"
 
 
 def ladder_verdict(entries: list[dict]) -> list[str]:
@@ -208,12 +226,14 @@ def ladder_verdict(entries: list[dict]) -> list[str]:
     return out
 
 
-def run(name: str, options) -> dict:
-    """One ladder: a claim of CLAIMS or the options' scenario, printed and returned as JSON."""
+def run(name: str, options, output=None) -> None:
+    """One ladder: a claim of CLAIMS or the options' scenario, printed and written as JSON to `output` (or
+    printed) after each of its maps, so that a ladder stopped part way keeps the maps it has."""
     if name:
         claim = CLAIMS[name]
         scenario, speeds_kmh, wavelengths = claim["scenario"], claim["speeds_kmh"], claim["wavelengths_m"]
-        grids, lengths, settings = claim["grids"], claim["lengths_m"], claim["settings"]
+        grids, lengths = claim["grids"], claim["lengths_m"]
+        settings = {**claim["settings"], **dict(_setting(text) for text in options.set)}
     else:
         scenario, speeds_kmh = options.scenario, [float(v) for v in options.speeds_kmh.split(",")]
         wavelengths = [float(v) for v in options.wavelengths.split(",")]
@@ -222,13 +242,24 @@ def run(name: str, options) -> dict:
         settings = dict(_setting(text) for text in options.set)
     if options.grids_only:
         grids = [g.strip() for g in options.grids_only.split(",")]
+    if options.lengths_only:
+        lengths = [float(v) for v in options.lengths_only.split(",")]
     print(f"{name or scenario} {json.dumps(settings)}\n| grid | analysed length | speed | wavelength | rate of | growth per passage, b0 | "
           "b0 / 2 | settled from | verdict (b0) | wall |\n|---|---|---|---|---|---|---|---|---|---|", flush=True)
+
+    def document(entries: list[dict]) -> dict:
+        return {"claim": name, "scenario": str(scenario), "settings": settings, "entries": entries,
+                "ladder_verdict": ladder_verdict(entries)}
+
+    def save(entries: list[dict]) -> None:
+        if output:
+            write_or_print(json.dumps(document(entries), indent=1) + "\n", output)
+
     entries = measure(scenario, [v / 3.6 for v in speeds_kmh], wavelengths, grids, lengths, options.workers,
-                      not options.no_half_probe, settings)
-    verdict = ladder_verdict(entries)
-    print("\n".join(verdict), flush=True)
-    return {"claim": name, "scenario": str(scenario), "settings": settings, "entries": entries, "ladder_verdict": verdict}
+                      not options.no_half_probe, settings, save)
+    print("\n".join(ladder_verdict(entries)), flush=True)
+    if not output:
+        print(json.dumps(document(entries), indent=1))
 
 
 def _setting(text: str) -> tuple[str, object]:
@@ -264,8 +295,10 @@ def main(argv=None) -> int:
     parser.add_argument("--grids", default="0.8,0.4,0.2", help="element lengths along x [mm], comma-separated")
     parser.add_argument("--lengths", default="0.6,0.45", help="analysed lengths [m]; the first with the b0/2 probe")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                        help="a scenario setting by dotted key, e.g. wheelset.wheel_polar_inertia_kg_m2=50")
+                        help="a scenario setting by dotted key, e.g. wheelset.wheel_polar_inertia_kg_m2=50 (with --claim: "
+                             "beside the claim's)")
     parser.add_argument("--grids-only", help="with --claim: run only these of its grids (a ladder in parts)")
+    parser.add_argument("--lengths-only", help="with --claim: run only these analysed lengths [m] (the first with b0/2)")
     parser.add_argument("--no-half-probe", action="store_true", help="leave out the b0/2 probe")
     parser.add_argument("--workers", type=int, default=1)
     parser.add_argument("--write-scenario", metavar="YAML",
@@ -287,11 +320,11 @@ def main(argv=None) -> int:
             folder = Path(options.output or "runs/claims")
             folder.mkdir(parents=True, exist_ok=True)
             for name in CLAIMS:
-                write_or_print(json.dumps(run(name, options), indent=1) + "\n", str(folder / f"{name}.json"))
+                run(name, options, str(folder / f"{name}.json"))
         elif not options.claim and not (options.scenario and options.wavelengths):
             parser.error("give a scenario and --wavelengths, or --claim")
         else:
-            write_or_print(json.dumps(run(options.claim, options), indent=1) + "\n", options.output)
+            run(options.claim, options, options.output)
     except InputError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
