@@ -86,6 +86,34 @@ CLAIMS = {
 }
 
 
+RUN_IN_0_3 = {"rail.run_in_length_m": 0.3}
+#: what make growth-claims runs (the tables of the docs): (claim, its grids, its lengths [m] or None for all,
+#: settings beside the claim's); the finer rungs with 0.3 m of run-in, which on 0.8 mm gives the 1 m run-in's
+#: rates to 0.2 % (docs/growth.md, Grid ladders of the claims)
+RUNS = [
+    ("curve_60kmh_63.9mm_J50", "0.8", None, {}),
+    ("curve_60kmh_63.9mm_J50", "0.8", "0.6", RUN_IN_0_3),
+    ("curve_60kmh_63.9mm_J50", "0.4", None, {}),
+    ("curve_60kmh_63.9mm", "0.8", "0.45", {}),
+    ("tangent_traction_60kmh_18.2mm_J50", "0.8", None, {}),
+    ("tangent_traction_60kmh_18.2mm_J50", "0.8", "0.3", RUN_IN_0_3),
+    ("tangent_traction_60kmh_18.2mm_J50", "0.4", "0.3", RUN_IN_0_3),
+    ("tangent_braking_60kmh_15mm_J50", "0.8", None, {}),
+    ("friction_low01_80kmh_187mm", "0.8,0.4", None, {}),
+    ("friction_free_rising_60kmh_138.5mm_J50", "0.8", None, {}),
+    ("friction_free_rising_60kmh_138.5mm_J50", "0.8", "0.6", RUN_IN_0_3),
+    ("friction_free_rising_60kmh_138.5mm_J50", "0.4", "0.6", RUN_IN_0_3),
+    ("friction_falling_80kmh_187mm", "0.8,0.4", None, {}),
+]
+
+
+def run_file_name(claim: str, grids: str, lengths, settings: dict) -> str:
+    """The JSON file of one of RUNS: <claim>_<grids>[_<lengths>m][_runin<r>].json."""
+    name = f"{claim}_{grids.replace(',', '-')}" + (f"_{lengths.replace(',', '-')}m" if lengths else "")
+    run_in = settings.get("rail.run_in_length_m")
+    return name + (f"_runin{run_in:g}" if run_in is not None else "") + ".json"
+
+
 def with_settings(data: dict, settings: dict) -> dict:
     """`data` with each dotted key of `settings` (e.g. wheelset.wheel_polar_inertia_kg_m2) set to its value."""
     data = json.loads(json.dumps(data))
@@ -288,7 +316,7 @@ def tables(paths: list[str]) -> str:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
     parser.add_argument("scenario", nargs="?", help="a growth scenario YAML (or --claim)")
-    parser.add_argument("--claim", choices=sorted(CLAIMS) + ["all"], help="a ladder of CLAIMS (all: every one)")
+    parser.add_argument("--claim", choices=sorted(CLAIMS) + ["all"], help="a ladder of CLAIMS (all: the rungs of RUNS, the docs' tables)")
     parser.add_argument("-o", "--output", help="the JSON file (default: print it); with --claim all a folder")
     parser.add_argument("--speeds-kmh", default="60")
     parser.add_argument("--wavelengths", help="[m], comma-separated")
@@ -319,8 +347,10 @@ def main(argv=None) -> int:
         elif options.claim == "all":
             folder = Path(options.output or "runs/claims")
             folder.mkdir(parents=True, exist_ok=True)
-            for name in CLAIMS:
-                run(name, options, str(folder / f"{name}.json"))
+            for name, grids, lengths, settings in RUNS:
+                options.grids_only, options.lengths_only = grids, lengths
+                options.set = [f"{key}={json.dumps(value)}" for key, value in settings.items()]
+                run(name, options, str(folder / run_file_name(name, grids, lengths, settings)))
         elif not options.claim and not (options.scenario and options.wavelengths):
             parser.error("give a scenario and --wavelengths, or --claim")
         else:
