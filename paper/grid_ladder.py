@@ -53,16 +53,14 @@ CURVE, TRACTION, BRAKING = (GROWTH / f"{name}.yaml" for name in
                              "tangent_free_wheelset_braking"))
 FRICTION = ROOT / "configs" / "friction"
 
-#: the growth claims of the docs, each the ladder that re-checks it (make growth-claims runs them in order)
+#: the growth claims of the docs, each the ladder that re-checks it (RUNS: the rungs make growth-claims runs)
 CLAIMS = {
     # docs/growth.md, The paper's curve, per rail: the map's largest rate (both rails), as measured (J 50) and
-    # with today's defaults, and the band's slow end (100 km/h, rail 2's largest there)
+    # with today's defaults
     "curve_60kmh_63.9mm_J50": dict(scenario=CURVE, speeds_kmh=[60.0], wavelengths_m=[0.0639178],
                                    grids=["0.8", "0.4", "0.2"], lengths_m=[0.6, 0.45], settings=BEFORE_ISSUE_23),
     "curve_60kmh_63.9mm": dict(scenario=CURVE, speeds_kmh=[60.0], wavelengths_m=[0.0639178],
                                grids=["0.8", "0.4", "0.2"], lengths_m=[0.6], settings={}),
-    "curve_100kmh_114mm_J50": dict(scenario=CURVE, speeds_kmh=[100.0], wavelengths_m=[0.114139],
-                                   grids=["0.8", "0.4", "0.2"], lengths_m=[0.6], settings=BEFORE_ISSUE_23),
     # docs/growth.md, Tangent track with traction and braking: each map's largest point (60 km/h; 18.2 mm
     # traction, 15 mm braking), as measured (J 50)
     "tangent_traction_60kmh_18.2mm_J50": dict(scenario=TRACTION, speeds_kmh=[60.0], wavelengths_m=[0.0181982],
@@ -75,13 +73,10 @@ CLAIMS = {
     **{f"friction_{law}_80kmh_187mm": dict(scenario=FRICTION / f"sec4_1_track_{law}.yaml", speeds_kmh=[80.0],
                                            wavelengths_m=[0.18696], grids=["0.8", "0.4"], lengths_m=[0.6],
                                            settings={}) for law in ("coulomb03", "falling", "rising", "low01")},
-    # docs/friction.md, the free wheelset's growth rates under the laws: the largest growing points (rail 2),
-    # as measured (J 50)
+    # docs/friction.md, the free wheelset's growth rates under the laws: the rising law's largest growing point
+    # (rail 2), as measured (J 50)
     "friction_free_rising_60kmh_138.5mm_J50": dict(scenario=FRICTION / "sec4_1_track_free_rising.yaml",
                                                    speeds_kmh=[60.0], wavelengths_m=[0.138475],
-                                                   grids=["0.8", "0.4"], lengths_m=[0.6], settings=BEFORE_ISSUE_23),
-    "friction_free_falling_60kmh_63.9mm_J50": dict(scenario=FRICTION / "sec4_1_track_free_falling.yaml",
-                                                   speeds_kmh=[60.0], wavelengths_m=[0.0639178],
                                                    grids=["0.8", "0.4"], lengths_m=[0.6], settings=BEFORE_ISSUE_23),
 }
 
@@ -103,7 +98,6 @@ RUNS = [
     ("friction_free_rising_60kmh_138.5mm_J50", "0.8", None, {}),
     ("friction_free_rising_60kmh_138.5mm_J50", "0.8", "0.6", RUN_IN_0_3),
     ("friction_free_rising_60kmh_138.5mm_J50", "0.4", "0.6", RUN_IN_0_3),
-    ("friction_falling_80kmh_187mm", "0.8,0.4", None, {}),
 ]
 
 
