@@ -2,9 +2,10 @@
 lengths and probe amplitudes (docs/growth.md, the free wheelset's and the tangent maps' sections).
 
     python -m paper.grid_ladder SCENARIO.yaml --speeds-kmh 60 --wavelengths 0.0639 -o runs/x.json
-        [--grids 0.8,0.4,0.2] [--lengths 0.6,0.3] [--no-half-probe] [--workers 1]
-    python -m paper.grid_ladder --claim curve_60kmh_63.9mm -o runs/claims/curve_60kmh_63.9mm.json
-    make growth-claims                         (every claim of CLAIMS, one after the other)
+        [--grids 0.8,0.4,0.2] [--lengths 0.6,0.45] [--set KEY=VALUE] [--no-half-probe] [--workers 1]
+    python -m paper.grid_ladder --claim curve_60kmh_63.9mm_J50 [--grids-only 0.4] [--lengths-only 0.6] -o X.json
+    python -m paper.grid_ladder --table runs/claims/*.json      (the stored ladders' tables and verdicts)
+    make growth-claims                         (the rungs of RUNS, one after the other, then the tables)
 
 A grid is the element length along x in mm: elements_x is scaled so that the grid keeps the scenario's
 extent along x (0.8 -> 0.4 -> 0.2 mm doubles elements_x), elements_y and the element width are the
@@ -19,7 +20,8 @@ mode_growth_per_passage with each mode's share on rail 1). Prints a table and wr
 machine's load.
 
 The verdict of the ladder (`ladder_verdict`): a rate is "grows" or "levels" only if its sign is the same
-on every grid, length and amplitude run, else "unresolved" with the spread of the values.
+on every grid, length and amplitude run on a settled part of the rail, else "unresolved" with the spread
+of the settled values. `--write-scenario` writes a scenario on one grid for time-domain runs (corrugate run).
 """
 
 from __future__ import annotations
@@ -94,10 +96,10 @@ RUNS = [
     ("tangent_traction_60kmh_18.2mm_J50", "0.8", "0.3", RUN_IN_0_3),
     ("tangent_traction_60kmh_18.2mm_J50", "0.4", "0.3", RUN_IN_0_3),
     ("tangent_braking_60kmh_15mm_J50", "0.8", None, {}),
+    ("tangent_braking_60kmh_15mm_J50", "0.4", "0.3", RUN_IN_0_3),
     ("friction_low01_80kmh_187mm", "0.8,0.4", None, {}),
     ("friction_free_rising_60kmh_138.5mm_J50", "0.8", None, {}),
     ("friction_free_rising_60kmh_138.5mm_J50", "0.8", "0.6", RUN_IN_0_3),
-    ("friction_free_rising_60kmh_138.5mm_J50", "0.4", "0.6", RUN_IN_0_3),
 ]
 
 
