@@ -58,7 +58,8 @@ def main() -> None:
     simulations = {}
     for name, grid in (("coarse", choice.coarse), ("fine", choice.fine)):
         t0 = time.process_time()
-        simulations[name] = Simulation(explicit_scenario(probe, grid, choice.coarse.dx))
+        simulations[name] = Simulation(explicit_scenario(probe, grid, choice.coarse.dx),
+                                       check_contact=name == "coarse")  # as ConvergedSimulation builds them
         _dense_pair(simulations[name])
         parts[f"build_{name}"] = time.process_time() - t0
     surface = simulations["coarse"].initial_surface_depth_m

@@ -149,11 +149,14 @@ def contact_solver(scenario, grid, material):
     return make_solver(scenario.contact.solver, grid, material, friction=solver_friction(scenario.contact.friction))
 
 
-def check_run(scenario, solver_of: Optional[Callable[[int], object]] = None) -> CheckedRun:
+def check_run(scenario, solver_of: Optional[Callable[[int], object]] = None, *,
+              check_contact: bool = True) -> CheckedRun:
     """Every check of a scenario (checked by the scenario layer, with the run's options in place) that
     needs the physics, in the order a run makes them; InputError naming the field. No contact solver
     is built, but for a free wheelset one per wheel for the steady solve of its creep slope:
-    `solver_of(wheel)` gives it (default a new one; a Simulation passes those it runs with)."""
+    `solver_of(wheel)` gives it (default a new one; a Simulation passes those it runs with).
+    `check_contact` False leaves out check_passage_contact (for the fine grid of a converged pair, whose
+    patch is the coarse grid's, checked with it)."""
     c = scenario.contact
     run_in_m = int(round(scenario.rail.run_in_length_m / c.element_length_m)) * c.element_length_m
     wheels = []
@@ -184,7 +187,8 @@ def check_run(scenario, solver_of: Optional[Callable[[int], object]] = None) -> 
         motion = free_wheelset(scenario, normal, lambda i: creep_slope_N(
             solver_of(wheels[i].number), grid.dx, gap, normal[i], wheels[i].number))
     surfaces = np.stack([initial_surface(scenario, w.number) for w in wheels])
-    check_passage_contact(scenario, tuple(wheels), surfaces)
+    if check_contact:
+        check_passage_contact(scenario, tuple(wheels), surfaces)
     return CheckedRun(tuple(wheels), surfaces, motion)
 
 

@@ -90,9 +90,11 @@ class Simulation:
     `wheels` are the run's N >= 1 wheels (corrugate.runner.records.Wheel, in the order of every per-wheel
     axis); `x_m` (n,) and `y_m` (ny,) the rail cells' centres; `n_steps` the contact steps of a passage;
     `speeds_m_per_s` and `rolling_directions` (+1/-1) those of passages 1..K; `initial_surface_depth_m`
-    (N, ny, n) the initial rail surfaces. `passages()` runs them (corrugate.runner.records.PassageRecord)."""
+    (N, ny, n) the initial rail surfaces. `passages()` runs them (corrugate.runner.records.PassageRecord).
+    `check_contact` False skips check_run's check of every step's normal contact (corrugate.runner.checks)."""
 
-    def __init__(self, scenario, *, solver: Optional[str] = None, passages: Optional[int] = None):
+    def __init__(self, scenario, *, solver: Optional[str] = None, passages: Optional[int] = None,
+                 check_contact: bool = True):
         if isinstance(scenario, (str, Path)):
             scenario = load_scenario(scenario)
         if scenario.contact.grid == "converged":  # not run on the explicit grid in its place
@@ -107,7 +109,7 @@ class Simulation:
                 solvers[wheel] = contact_solver(scenario, grid, material)
             return solvers[wheel]
 
-        checked = check_run(scenario, solver_of)
+        checked = check_run(scenario, solver_of, check_contact=check_contact)
         self.scenario = scenario
         rails = tuple(wheel_setup(scenario, w, grid, gap, solver_of if scenario.dynamics.solve_contact else None)
                       for w in checked.wheels)
