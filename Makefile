@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: help venv demo lint test test-fast bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale \
+.PHONY: help venv demo lint test test-long test-fast bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale \
 	boundary-readings boundary-data dipped-weld receptance both-rails free-wheelset-sec41 free-wheelset-sec42 \
 	free-wheelset-dip growth growth-free-wheelset growth-free-wheelset-check growth-free-wheelset-tangent site converged-growth converged-curve-map bogie-tangent-map growth-claims
 
@@ -34,7 +34,7 @@ lint: $(STAMP) ## the layer contract (lint-imports), ruff and mypy
 	$(BIN)/mypy
 
 # lint first, and beside it (the other core) the numba kernels compiled into their cache, which pytest's
-# two workers would otherwise each compile anew in a fresh clone; then every test on both cores
+# two workers would otherwise each compile anew in a fresh clone; then every test but the long ones on both cores
 KERNELS_LOG := $(VENV)/compile_kernels.log
 define lint_and_compile
 	@$(BIN)/python tests/compile_kernels.py > $(KERNELS_LOG) 2>&1 & kernels=$$!; \
@@ -42,9 +42,13 @@ define lint_and_compile
 	if ! wait $$kernels; then cat $(KERNELS_LOG); echo "tests/compile_kernels.py failed"; exit 1; fi; exit $$status
 endef
 
-test: $(STAMP) ## lint (the kernels compile beside it), then every test on both cores
+test: $(STAMP) ## lint (the kernels compile beside it), then every test but the long ones on both cores
 	$(lint_and_compile)
-	$(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=15
+	$(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=40 -m "not long"
+
+# the convergence and reproduction checks of 30 s or more each (marker `long`), which `make test` leaves out
+test-long: $(STAMP) ## the long convergence checks (marker long) that make test leaves out, on both cores
+	$(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=15 -m long
 
 # the quick tier: every test but the slow, subprocess and cluster ones (markers in pyproject.toml)
 test-fast: $(STAMP) ## lint (the kernels compile beside it), then the quick tier: no slow, subprocess or cluster tests

@@ -28,6 +28,7 @@ def _case(tmp_path, **changes) -> Path:
     return path
 
 
+@pytest.mark.long
 @pytest.mark.slow
 def test_the_tangent_case_reports_0_36_on_the_papers_grid_and_0_99_converged(tmp_path):
     """The issue's numbers (measured there, not by this code's pair): 0.362 on 21 x 21; on 84 x 21 and

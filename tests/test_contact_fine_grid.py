@@ -151,6 +151,7 @@ def test_fft_path_settles_on_zero_traction():
         assert np.abs(solution.traction).max() <= 1e-12 * FRICTION * pressure.max()
 
 
+@pytest.mark.long
 @pytest.mark.slow
 def test_fft_steady_rolling_on_the_finest_torsion_grid_converges_as_the_dense_path():
     """Steady rolling on 84 x 21 elements (the paper's patch at 0.2 mm along x, 0.8 mm across; wheel 2 of

@@ -88,6 +88,7 @@ def free_passage():
     return data, simulation, next(simulation.passages())
 
 
+@pytest.mark.long
 @pytest.mark.slow
 def test_a_free_wheelsets_converged_passage_meets_the_energy_balance(free_passage):
     """The free wheelset driven at 0.80 of f Fn (20.7 kN m, its pair 0.8 / 0.4 mm), each grid turning under
@@ -103,6 +104,7 @@ def test_a_free_wheelsets_converged_passage_meets_the_energy_balance(free_passag
     print(f"power ratio converged {record.metrics['power_ratio']}, explicit {other.metrics['power_ratio']}")
 
 
+@pytest.mark.long
 @pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="not met: the halved pair changes the mean wear by -2.06 % / -1.99 % "
                                        "(docs/contact.md, Converged passages)")
@@ -121,6 +123,7 @@ def test_a_halving_of_a_free_wheelsets_pair_changes_its_wear_by_less_than_2_perc
     assert np.all(np.abs(change) < 0.02)
 
 
+@pytest.mark.long
 @pytest.mark.slow
 def test_the_results_file_records_what_the_pair_was_picked_from(tmp_path):
     """`corrugate run` of the free wheelset at 0.80 of f Fn: the file's contact_grid names the free
@@ -170,6 +173,7 @@ def falling_steady():
             _falling_steady(ContactGrid(42, 21, 0.4e-3, 0.8e-3), XI_80))
 
 
+@pytest.mark.long
 @pytest.mark.slow
 def test_a_falling_laws_converged_steady_contact_meets_the_energy_balance(falling_steady):
     """Steady rolling under the falling law is a frictional power equal to the creep-force power in the
@@ -183,6 +187,7 @@ def test_a_falling_laws_converged_steady_contact_meets_the_energy_balance(fallin
     assert steady.ratio >= TARGET_RATIO and steady.coarse_ratio < 0.9
 
 
+@pytest.mark.long
 @pytest.mark.slow
 def test_a_halving_of_a_falling_laws_pair_changes_its_wear_by_less_than_2_percent(falling_steady):
     """The pair halved (0.4 / 0.2 mm) changes the extrapolated frictional power (the wear per passage of
@@ -195,6 +200,7 @@ def test_a_halving_of_a_falling_laws_pair_changes_its_wear_by_less_than_2_percen
     assert abs(halved.wear_profile_J_per_m2[centre] / first.wear_profile_J_per_m2[centre] - 1.0) < 0.02
 
 
+@pytest.mark.long
 @pytest.mark.slow
 def test_a_converged_passage_under_a_falling_law_with_memory_is_its_steady_extrapolation():
     """A passage of one wheel at constant load and creepage under the falling law with CONTACT's example

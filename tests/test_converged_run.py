@@ -88,6 +88,7 @@ def test_the_extrapolated_power_ratio_meets_the_continuum_balance(steady_passage
     assert ratio >= TARGET_RATIO
 
 
+@pytest.mark.long
 @pytest.mark.slow
 def test_a_halving_of_the_pair_changes_the_wear_per_passage_by_less_than_2_percent(steady_passage):
     """The issue's convergence criterion: the next pair (0.4 / 0.2 mm, both grids halved) changes the extrapolated wear per passage (the interior's mean on the

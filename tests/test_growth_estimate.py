@@ -127,6 +127,7 @@ def test_the_settled_tolerance_is_stated():
     assert SETTLED_TOLERANCE == 0.10
 
 
+@pytest.mark.long
 @pytest.mark.slow
 def test_on_the_curve_the_settled_rate_does_not_move_with_the_analysed_length_and_the_rail_pair_superposes(client):  # noqa: F811
     """The free wheelset on the paper's curve (configs/growth/sec4_1_track_free_wheelset.yaml), 60 km/h,
