@@ -44,12 +44,18 @@ def test_fig17_mix_has_50_trains_in_nine_classes_and_a_seeded_shuffle_is_reprodu
     assert stated == sorted(stated) and stated != speeds
 
 
-def test_shipped_scenarios_validate():
-    paths = [ROOT / "configs" / "smoke.yaml", *sorted((ROOT / "configs" / "paper").glob("*.yaml"))]
-    assert len(paths) >= 2
-    for path in paths:
-        result = runner.invoke(app, ["validate", str(path)])
-        assert result.exit_code == 0, f"{path}: {result.stderr}"
+SHIPPED = [ROOT / "configs" / "smoke.yaml", *sorted((ROOT / "configs" / "paper").glob("*.yaml"))]
+
+
+def test_the_paper_scenarios_are_shipped():
+    assert len(SHIPPED) >= 2
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
+def test_shipped_scenarios_validate(path):
+    """One test per scenario, so that the two test workers share them (validate checks every step's loads)."""
+    result = runner.invoke(app, ["validate", str(path)])
+    assert result.exit_code == 0, f"{path}: {result.stderr}"
 
 
 def test_schema_is_json_with_the_top_level_keys():

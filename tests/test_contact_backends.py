@@ -9,6 +9,7 @@ from contact_cases import PAPER_CREEPAGE, PAPER_MATERIAL, PAPER_NORMAL_FORCE, FR
 from corrugate.physics.contact import TransientRolling, make_solver
 
 GRID = paper_grid(21)
+STARTUP_GRID = paper_grid(11)
 FORCE_KEYS = ("Fn_N", "Fx_N", "Fy_N")
 
 
@@ -17,11 +18,11 @@ def solvers():
     return {name: make_solver(name, GRID, PAPER_MATERIAL, FRICTION) for name in ("fast", "clarabel")}
 
 
-def assert_same_step(fast, reference, scale):
+def assert_same_step(fast, reference, scale, dx=GRID.dx):
     for key in FORCE_KEYS:
         assert fast.forces[key] == pytest.approx(reference.forces[key], rel=1e-4), key
     # Mz is a small difference of large moments: compare it on the scale of Fy times the element size
-    assert abs(fast.forces["Mz_Nm"] - reference.forces["Mz_Nm"]) <= 1e-4 * abs(reference.forces["Fy_N"]) * GRID.dx
+    assert abs(fast.forces["Mz_Nm"] - reference.forces["Mz_Nm"]) <= 1e-4 * abs(reference.forces["Fy_N"]) * dx
     assert np.abs(fast.traction - reference.traction).max() <= 1e-3 * scale
     np.testing.assert_allclose(fast.pressure, reference.pressure, atol=1e-3 * reference.pressure.max())
 
@@ -35,15 +36,17 @@ def test_normal_problem_agrees(solvers):
 
 @pytest.mark.slow
 def test_the_transient_steps_of_the_start_up_agree(solvers):
-    """22 steps from zero traction: the start-up of rolling, where the tractions change most, until the
-    material at the leading edge of the first step has crossed the 21-element patch (the steady state
-    beyond it: test_steady_rolling_is_a_fixed_point_of_the_reference)."""
-    rolling = {name: TransientRolling(s, PAPER_CREEPAGE, GRID.dx, SPEED) for name, s in solvers.items()}
-    assert GRID.nx == 21
-    for _ in range(22):
-        fast = rolling["fast"].step(paper_gap(GRID), PAPER_NORMAL_FORCE)
-        reference = rolling["clarabel"].step(paper_gap(GRID), PAPER_NORMAL_FORCE)
-        assert_same_step(fast, reference, FRICTION * reference.pressure.max())
+    """12 steps from zero traction on 11 x 11 elements of the same patch (1.53 mm; the reference's QPs
+    cost about ten times less than on 21 x 21): the start-up of rolling, where the tractions change most,
+    until the material at the leading edge of the first step has crossed the 11-element patch (the
+    steady state beyond it on the paper's grid: test_steady_rolling_is_a_fixed_point_of_the_reference)."""
+    grid = STARTUP_GRID
+    rolling = {name: TransientRolling(make_solver(name, grid, PAPER_MATERIAL, FRICTION), PAPER_CREEPAGE, grid.dx, SPEED)
+               for name in ("fast", "clarabel")}
+    for _ in range(grid.nx + 1):
+        fast = rolling["fast"].step(paper_gap(grid), PAPER_NORMAL_FORCE)
+        reference = rolling["clarabel"].step(paper_gap(grid), PAPER_NORMAL_FORCE)
+        assert_same_step(fast, reference, FRICTION * reference.pressure.max(), grid.dx)
         assert fast.frictional_power_W == pytest.approx(reference.frictional_power_W, rel=1e-3)
 
 

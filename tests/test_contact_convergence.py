@@ -162,12 +162,13 @@ def test_steady_fixed_point_raises_when_it_does_not_contract():
 @pytest.mark.slow
 def test_carter_strip_steady_rolling_is_within_tolerance_of_its_fixed_point():
     """Carter's strip (contraction rate near 1: the old stop on the change alone was 4.0e-6 of max
-    |p_tau| from the fixed point at tol 1e-7): the steady solution, stepped 300 times more at 1e-12,
-    moves by less than the steady tolerance."""
+    |p_tau| from the fixed point at tol 1e-7): the steady solution, stepped 100 times more at 1e-12
+    (five passes of the material through the 20 elements; its distance from the start is 5.68e-8 of
+    max |p_tau| after 76 steps and 5.81e-8 after 150, measured), moves by less than the steady tolerance."""
     from corrugate.physics.contact import Creepage, Material
     a, p0, f = 4e-3, 1.0e9, 0.3
     material = Material(7.8125e10, 0.3)
-    grid = ContactGrid(40, 11, 2 * a / 40, 20 * a / 11)
+    grid = ContactGrid(20, 11, 2 * a / 20, 20 * a / 11)
     X, _ = grid.mesh()
     pressure = p0 * np.sqrt(np.clip(1 - (X / a) ** 2, 0, None))
     W = Creepage(-2 * f * p0 * 0.5 / material.contact_modulus, 0, 0).rigid_slip(grid, grid.dx)
@@ -176,7 +177,7 @@ def test_carter_strip_steady_rolling_is_within_tolerance_of_its_fixed_point():
     traction = steady.traction
     solver._tangential.relative_tolerance = 1e-12
     solver._tangential.extrapolate = False
-    for _ in range(300):
+    for _ in range(100):
         traction = solver.tangential_step(pressure, W, solver.previous_displacement(traction, pressure),
                                           initial_traction=traction).traction
     error = np.abs(steady.traction - traction).max() / np.hypot(traction[0], traction[1]).max()

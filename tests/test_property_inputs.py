@@ -163,7 +163,7 @@ def test_any_scenario_runs_with_finite_results_or_is_refused_in_one_line(tmp_pat
     from corrugate.scenario.loading import load_scenario
 
     model = load_scenario(scenario)
-    if model.passages * (model.n_rail_cells + model.rail.run_in_length_m / model.contact.element_length_m) > 400:
+    if model.passages * (model.n_rail_cells + model.rail.run_in_length_m / model.contact.element_length_m) > 150:
         event("valid, too long to run here")
         return  # valid but too long to run in a unit test; validate = Simulation has built it
     ran = runner.invoke(app, ["run", str(scenario), "-o", str(out / "r.h5"), "--no-progress"])

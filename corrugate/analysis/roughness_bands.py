@@ -29,8 +29,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import detrend
-from scipy.signal.windows import hann
 
 from corrugate.analysis.metrics import elements_x
 from corrugate.physics.rail_grid import centre_line, interior_slice
@@ -90,6 +88,8 @@ def band_levels(profiles: np.ndarray, dx: float, segment_length_m: float = DEFAU
         raise ValueError(f"a record of {n} cells is too short for a band spectrum")
     step = max(1, int(round(SEGMENT_OVERLAP * m)))
     starts = range(0, n - m + 1, step)
+    from scipy.signal import detrend  # scipy.signal takes 1-2 s to import: only where it is used
+    from scipy.signal.windows import hann
     window = hann(m, sym=False)
     frequencies = np.fft.rfftfreq(m, dx)
     spacing = 1.0 / (m * dx)

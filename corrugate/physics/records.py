@@ -28,7 +28,6 @@ import math
 
 import numpy as np
 from scipy.interpolate import CubicSpline
-from scipy.signal import fftconvolve, firwin
 
 from corrugate.physics.errors import ModelInputError
 
@@ -101,6 +100,7 @@ def detrended(x_m: np.ndarray, values: np.ndarray, detrend: str) -> np.ndarray:
 
 def anti_alias_filter(factor: int) -> np.ndarray:
     """The FIR taps on a grid `factor` times finer than the cells (module docstring); unit DC gain."""
+    from scipy.signal import firwin  # scipy.signal takes 1-2 s to import: only where it is used
     taps = firwin(TAPS_PER_FACTOR * factor + 1, CUTOFF_SHARE / factor, window=("kaiser", KAISER_BETA))
     return taps / taps.sum()
 
@@ -127,5 +127,6 @@ def onto_cells(x_m: np.ndarray, values: np.ndarray, cells_m: np.ndarray) -> np.n
         raise ModelInputError("x_m", f"the record ({x[-1] - x[0]:g} m) is shorter than its anti-alias filter "
                                      f"({2 * half * h:g} m)")
     padded = np.concatenate([2 * fine[0] - fine[half:0:-1], fine, 2 * fine[-1] - fine[-2:-half - 2:-1]])
+    from scipy.signal import fftconvolve  # scipy.signal takes 1-2 s to import: only where it is used
     smooth = fftconvolve(padded, taps, mode="same")[half:half + fine.size]
     return smooth[q * np.arange(cells.size) - first]

@@ -29,7 +29,6 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from scipy.signal import fftconvolve
 
 from corrugate.physics.contact.grid import ContactGrid, Material
 
@@ -107,6 +106,7 @@ class InfluenceKernels:
         return np.block([[xx, xy], [xy, yy]])
 
     def _convolve(self, kernel: np.ndarray, traction: np.ndarray, shift_x: int) -> np.ndarray:
+        from scipy.signal import fftconvolve  # scipy.signal takes 1-2 s to import: only where it is used
         g = self.grid
         full = fftconvolve(traction, kernel, mode="full")
         return full[g.ny - 1:2 * g.ny - 1, g.nx + shift_x:2 * g.nx + shift_x]

@@ -25,7 +25,6 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 from scipy.optimize import minimize_scalar
-from scipy.signal import find_peaks
 
 from corrugate.physics.dynamics.frequency import state_matrix
 from corrugate.physics.dynamics.model import assemble, contact_stiffness_N_per_m
@@ -181,6 +180,8 @@ def receptance_peaks_Hz(frequency_Hz, receptance, magnitude=None) -> list[float]
     undamped rail) has its top between grid points."""
     f = np.asarray(frequency_Hz, dtype=float)
     level = 20.0 * np.log10(np.abs(receptance))
+    from scipy.signal import find_peaks  # scipy.signal takes 1-2 s to import: only where it is used
+
     index, _ = find_peaks(level, prominence=PEAK_PROMINENCE_DB)
     peaks = []
     for i in index:

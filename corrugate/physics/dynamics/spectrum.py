@@ -10,7 +10,6 @@ Zero padding to `n_fft` samples refines the frequency grid without changing that
 from __future__ import annotations
 
 import numpy as np
-from scipy.signal import find_peaks
 
 WINDOWS = ("rectangular", "hann")
 
@@ -55,6 +54,8 @@ def spectrum_peaks(
     if a.size < 3 or not np.any(band):
         return []
     df = f[1] - f[0]
+    from scipy.signal import find_peaks  # scipy.signal takes 1-2 s to import: only where it is used
+
     index, _ = find_peaks(
         a,
         distance=max(1, int(round(min_separation_Hz / df))),
