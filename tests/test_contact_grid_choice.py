@@ -13,7 +13,7 @@ from contact_cases import PAPER_MATERIAL, FRICTION, SPEED
 from corrugate.physics.contact import ContactGrid, Creepage
 from corrugate.physics.contact.converged import converged_steady, lateral_profile, steady_on
 from corrugate.physics.contact.grid_choice import (TARGET_RATIO, ConvergedGrid, carter_slip_length, contact_half_length,
-    converged_grid, element_length, resolving_element_length)
+    converged_grid, element_length, halving_change, resolving_element_length)
 from corrugate.scenario import paper
 from tests.oracles.rolling import carter_force_ratio
 
@@ -70,3 +70,16 @@ def test_contact_half_length_from_the_loaded_columns():
     pressure = np.zeros((21, 21))
     pressure[9:12, 7:14] = 1.0
     assert contact_half_length(PAPER_GRID, pressure) == pytest.approx(2.8e-3)
+
+
+@pytest.mark.parametrize("a, b", [(-150.0, 0.0), (-150.0, 6.25e4), (80.0, -3e4)])
+def test_halving_change_is_richardsons_second_order_remainder(a, b):
+    """Q(h) = Q0 (1 + a h + b h^2) on h, h/2, h/4 (h = 0.8 mm): Richardson's value of the pair (h, h/2) is
+    Q0 (1 - b h^2 / 2) and of the pair halved Q0 (1 - b h^2 / 8), so the halving changes it by
+    (1 - b h^2 / 8) / (1 - b h^2 / 2) - 1 whatever the first-order term a (zero for b = 0). To rounding."""
+    h, q0 = 0.8e-3, 918.0
+
+    def q(x):
+        return q0 * (1.0 + a * x + b * x * x)
+    expected = (1.0 - b * h * h / 8.0) / (1.0 - b * h * h / 2.0) - 1.0
+    assert halving_change(q(h), q(h / 2), q(h / 4)) == pytest.approx(expected, rel=1e-9, abs=1e-12)

@@ -10,6 +10,7 @@ rail_head term needs the track model)."""
 from __future__ import annotations
 
 import json
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -21,12 +22,12 @@ from corrugate.physics.contact.converged import converged_steady
 from corrugate.physics.contact.friction import Coulomb, Exponential
 from corrugate.physics.contact.friction_memory import FrictionMemory
 from corrugate.physics.contact.grid import Creepage
-from corrugate.physics.contact.grid_choice import TARGET_RATIO, carter_friction
+from corrugate.physics.contact.grid_choice import MAX_CHECK_HALVINGS, TARGET_RATIO, ConvergedGrid, carter_friction
 from corrugate.physics.contact.solver import FastContactSolver
 from corrugate.physics.rail_grid import interior_slice
 from corrugate.physics.wear import depth_per_work
 from corrugate.runner.converged_run import ConvergedSimulation
-from corrugate.runner.pair_choice import pick_pair
+from corrugate.runner.pair_choice import pick_pair, steady_halving
 from corrugate.runner.simulation import Simulation
 from corrugate.scenario import paper
 from corrugate.scenario.loading import scenario_from_dict
@@ -81,6 +82,59 @@ def test_a_free_wheelsets_pair_is_the_pair_of_its_steady_creepage(xi):
           f"{[w.creepage.longitudinal for w in basis.wheels]}, omega {basis.rate_change_rad_per_s:.6g} rad/s")
 
 
+class _ModelRolling:
+    """Steady rolling whose wear on a grid of element length h is Q0 (1 + a h + c h^p) on every row (the
+    frictional power and the centre line alike): a stand-in with a known order p for steady_halving."""
+
+    def __init__(self, a, c, p):
+        self.a, self.c, self.p, self.solved = a, c, p, []
+
+    def step(self, h):
+        q = 900.0 * (1.0 + self.a * h + self.c * h**self.p)
+        return SimpleNamespace(frictional_power_W=q, frictional_work_density=np.full((3, 1), q))
+
+    def solve(self, grid, start_rate_change_rad_per_s=0.0, pair_path=False):
+        self.solved.append(grid.dx)
+        return [self.step(grid.dx)] * 2, None, 0.0
+
+
+PAIR_08 = ConvergedGrid(ContactGrid(21, 21, 0.8e-3, 0.8e-3), ContactGrid(42, 21, 0.4e-3, 0.8e-3), 7.7e-3, 0.8)
+
+
+def test_the_steady_halving_check_refines_the_pair_until_the_remainder_is_below_the_margin():
+    """Second order (p = 2, c = 6.25e4 / m^2: c h^2 = 0.04 at h = 0.8 mm): the halving of the pair (h, h/2)
+    changes Richardson's value by (1 - c h^2 / 8) / (1 - c h^2 / 2) - 1 (the analytical remainder):
+    +1.53 % at 0.8 / 0.4 mm (the grids 0.4 and 0.2 mm solved, 0.8 mm the explicit grid's, given), over the
+    1 % margin, +0.377 % at 0.4 / 0.2 mm (the grid 0.1 mm solved): the check stops at 0.4 / 0.2 mm. To
+    rounding (1e-9)."""
+    model = _ModelRolling(-150.0, 6.25e4, 2)
+    choice, check = steady_halving(model, PAIR_08.coarse, [model.step(0.8e-3)] * 2, 0.0, PAIR_08)
+    assert (choice.coarse.dx, choice.fine.dx) == pytest.approx((0.4e-3, 0.2e-3))
+    assert (choice.coarse.nx, choice.fine.nx) == (42, 84)
+    assert model.solved == pytest.approx([0.4e-3, 0.2e-3, 0.1e-3])
+
+    def remainder(h):
+        return (1.0 - 6.25e4 * h * h / 8.0) / (1.0 - 6.25e4 * h * h / 2.0) - 1.0
+    assert [dx for dx, *_ in check.checked] == pytest.approx([0.8e-3, 0.4e-3])
+    assert check.passed
+    for (dx, power, centre) in check.checked:
+        assert power == centre == pytest.approx((remainder(dx),) * 2, rel=1e-9)
+
+
+def test_the_steady_halving_check_refuses_a_pair_that_does_not_converge():
+    """Order 1/2 (c h^0.5, c = 40): the remainder shrinks by 2^-0.5 per halving only: -9.35 % at 0.8 / 0.4 mm
+    and -4.16 % on the last pair it may check (0.1 / 0.05 mm, after MAX_CHECK_HALVINGS = 3 halvings; the
+    analytical remainder 2^(1/2) - 1 times (2^(-1/2) - 1) c h^0.5 over 1 + (2^(1/2) - 1) c h^0.5): not
+    passed, every grid down to 0.025 mm solved. To rounding (1e-9)."""
+    model = _ModelRolling(0.0, 40.0, 0.5)
+    choice, check = steady_halving(model, PAIR_08.coarse, [model.step(0.8e-3)] * 2, 0.0, PAIR_08)
+    assert not check.passed and len(model.solved) == MAX_CHECK_HALVINGS + 2
+    assert choice.coarse.dx == pytest.approx(0.1e-3) == check.checked[-1][0]
+    for dx, power, centre in check.checked:
+        first = (2**0.5 - 1) * 40.0 * dx**0.5
+        assert power == centre == pytest.approx(((2**-0.5 - 1) * first / (1 + first),) * 2, rel=1e-9)
+
+
 @pytest.fixture(scope="module")
 def free_passage():
     data = _data(torque=_torque_of(XI_80))
@@ -106,14 +160,14 @@ def test_a_free_wheelsets_converged_passage_meets_the_energy_balance(free_passag
 
 @pytest.mark.long
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="not met: the halved pair changes the mean wear by -2.06 % / -1.99 % "
-                                       "(docs/contact.md, Converged passages)")
+@pytest.mark.xfail(strict=True, reason="not met: the halved pair changes the mean wear by -2.06 % / -1.99 %, "
+                                       "and the next halving by +1.96 % / +2.22 % (docs/contact.md, Converged passages)")
 def test_a_halving_of_a_free_wheelsets_pair_changes_its_wear_by_less_than_2_percent(free_passage):
     """The issue's criterion on the free wheelset of the test above: the pair 0.4 / 0.2 mm is to change each
     wheel's mean wear per passage by less than 2 %. Not met: measured -2.06 % / -1.99 % (wheels 1 / 2;
-    -1.71 % / -1.98 % at 20.7 kN m), against -0.82 % at the prescribed creepage. At the fixed creep force of
-    a torque the creepage follows the grid and converges at second order (-2.542e-3 / -2.588e-3 / -2.599e-3
-    on 0.8 / 0.4 / 0.2 mm), which the first-order extrapolation over-corrects by about 1 % on 0.8 / 0.4 mm.
+    -1.71 % / -1.98 % at 20.70 kN m), against -0.82 % at the prescribed creepage. The steady problem says the
+    same (benchmarks/pair_halving.py: the centre line's extrapolated steady wear changes by -1.98 %), and
+    the pair refined once (0.4 / 0.2 mm) fails too: its halving changes the mean wear by +1.96 % / +2.22 %.
     Strict: a pair that meets the criterion here makes this test fail until the mark is removed."""
     data, simulation, record = free_passage
     halved = ConvergedSimulation(scenario_from_dict(data), halvings=1)

@@ -328,14 +328,16 @@ class WheelsetMotion:
         return force
 
     def settle_on_steady_rolling(self, steady_creep_force_x_N: Callable[[np.ndarray], np.ndarray], creep_slope_N,
-                                 relative_tolerance: float = 1e-3, max_evaluations: int = 60) -> np.ndarray:
+                                 relative_tolerance: float = 1e-3, max_evaluations: int = 60,
+                                 start_rate_change_rad_per_s: float = 0.0) -> np.ndarray:
         """The steady rotation of `settle`, found from steady-rolling solves alone: the root in omega of the
         torque residual R(omega) = r . Fx(omega) - T, Fx(omega) = steady_creep_force_x_N(d xi(omega)).
 
         For friction that falls with the slip velocity, where the transient steps that `settle` iterates cycle
         between stick and slip and have no fixed point, while each steady problem has a solution
-        (docs/friction.md). The first step is Newton's with the steepest creep slopes (short of the root on a
-        saturated contact), then secant steps (Newton's where a secant points away from the root); once R
+        (docs/friction.md). From omega = start_rate_change_rad_per_s (0: the stated creepages), the first
+        step is Newton's with the steepest creep slopes (short of the root on a saturated contact), then secant
+        steps (Newton's where a secant points away from the root); once R
         changes sign, regula falsi (Illinois) inside the bracket. It stops at the first solve whose |R| is at most
         relative_tolerance of max r_i |Fx_i| (each |Fx_i| at least settle's zero-force floor; the contacts
         are left steady at the returned omega), and raises ModelInputError("drive_torque_N_m") after
@@ -349,7 +351,7 @@ class WheelsetMotion:
             residual = float(r @ force) - torque
             return residual, force, abs(residual) <= relative_tolerance * float(np.max(r * np.maximum(np.abs(force), floor)))
 
-        omega = 0.0
+        omega = float(start_rate_change_rad_per_s)
         residual, force, done = evaluate(omega)
         other: tuple[float, float] | None = None  # the point before (omega, residual); once R has changed sign, the bracket's other end
         bracketed = False

@@ -33,9 +33,8 @@ from corrugate.analysis.metrics import mean_wear_m, peak_to_trough_m
 from corrugate.physics.contact.energy import EnergyAccount
 from corrugate.physics.contact.grid import ContactGrid
 from corrugate.physics.contact.grid_choice import ConvergedGrid
-from corrugate.physics.contact.solver import FastContactSolver, FFTContactSolver
 from corrugate.runner.checks import with_run_options
-from corrugate.runner.pair_choice import explicit_scenario, pick_pair
+from corrugate.runner.pair_choice import explicit_scenario, pair_solver, pick_pair
 from corrugate.runner.records import PassageRecord
 from corrugate.runner.simulation import Simulation
 from corrugate.scenario.loading import load_scenario
@@ -44,11 +43,6 @@ from corrugate.scenario.loading import load_scenario
 METHOD = ("Richardson extrapolation in dx: 2 Q(dx/2) - Q(dx) of the wear per coarse cell, the frictional and "
           "creep work; both passages over the rail surface on the coarse cells (the fine one over it repeated "
           "onto cells of dx/2)")
-
-#: the largest grid the pair solves on the dense path (its coefficient blocks gathered from the full
-#: influence matrix); make_solver sends grids above 841 elements to the FFT path, which on the pair's
-#: anisotropic grids is the slower one up to 84 x 21 (docs/contact.md, Converged passages)
-PAIR_DENSE_MAX_ELEMENTS = 1764
 
 
 def repeated_onto_fine(surface: np.ndarray) -> np.ndarray:
@@ -63,13 +57,10 @@ def averaged_onto_coarse(values: np.ndarray) -> np.ndarray:
 
 
 def _dense_pair(simulation: Simulation) -> None:
-    """The pair's grids up to PAIR_DENSE_MAX_ELEMENTS on the dense path, with the friction (Coulomb's or the
+    """The pair's grids up to pair_choice.PAIR_DENSE_MAX_ELEMENTS on the dense path, with the friction (Coulomb's or the
     law) and the slip-velocity estimate of the solver it replaces."""
     for wheel in simulation.setup.wheels:
-        solver = wheel.solver
-        if isinstance(solver, FFTContactSolver) and solver.grid.size <= PAIR_DENSE_MAX_ELEMENTS:
-            wheel.solver = FastContactSolver(solver.grid, solver.material, solver.friction_law,
-                                             slip_estimate=solver.slip_estimate)
+        wheel.solver = pair_solver(wheel.solver)
 
 
 class ConvergedSimulation(Simulation):

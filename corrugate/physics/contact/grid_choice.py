@@ -33,6 +33,13 @@ SLIP_ELEMENTS = 5.0
 #: the extrapolated power ratio a converged grid must reach
 TARGET_RATIO = 0.97
 
+#: the largest change of a wheel's extrapolated steady wear that a halving of a pair may make in the
+#: steady halving check (runner.pair_choice.steady_halving): half the issue's 2 % on the wear per passage
+HALVING_MARGIN = 0.01
+
+#: the halvings of a pair the steady halving check makes before it gives up
+MAX_CHECK_HALVINGS = 3
+
 #: (1 - power ratio) w / q on one grid with the rolling step q = dx, the largest measured: 1.17-1.24 on
 #: the paper's tangent contact at 15 % of f Fn and 1.16-1.18 at 80 % on 0.2-0.05 mm (docs/contact.md)
 SHORTFALL_PER_ELEMENT = 1.25
@@ -64,6 +71,13 @@ class ConvergedGrid:
         """(the extrapolated power ratio, its distance from one: the error estimate)."""
         ratio = cls.extrapolate(coarse_ratio, fine_ratio)
         return ratio, abs(1.0 - ratio)
+
+
+def halving_change(coarse, fine, finer) -> np.ndarray:
+    """E(dx/2) / E(dx) - 1: the relative change of Richardson's value E when the pair (dx, dx/2) is halved
+    to (dx/2, dx/4), from a quantity's values on dx, dx/2 and dx/4 (floats or arrays, one per wheel)."""
+    coarse, fine, finer = (np.asarray(v, dtype=float) for v in (coarse, fine, finer))
+    return ConvergedGrid.extrapolate(fine, finer) / ConvergedGrid.extrapolate(coarse, fine) - 1.0
 
 
 def carter_friction(law: FrictionLaw) -> float:
