@@ -352,12 +352,14 @@ growth-free-wheelset-tangent: $(foreach m,traction braking,$(GROWTH_FREE)/tangen
 
 # issue 23, item 6: the free-wheelset curve map of growth-free-wheelset on contact.grid: converged (every probe
 # passage on the Richardson pair picked from the wheelset's steady rolling; docs/growth.md, Converged passages),
-# 9 speeds x 32 wavelengths, both rails, 2 workers; prints the wall time and the machine's load before and after
+# 9 speeds x 32 wavelengths, both rails, 2 workers, multi-sine probes of up to 2 wavelengths (19 probe passages
+# per speed and rail instead of 32: 693 passages, docs/growth.md, Multi-sine probes); prints the wall time and
+# the machine's load before and after
 .PHONY: converged-curve-map
 converged-curve-map: | $(BIN)/corrugate $(GROWTH_FREE) ## the free-wheelset curve map on the converged pair, with its wall time and the load
 	@echo "load average before: $$(cut -d' ' -f1-3 /proc/loadavg)"; start=$$(date +%s); \
 	$(BIN)/corrugate growth configs/growth/sec4_1_track_free_wheelset_converged.yaml $(FREE_GRID) \
-	  -o $(GROWTH_FREE)/curve_converged.h5; status=$$?; \
+	  --probes-per-passage 2 -o $(GROWTH_FREE)/curve_converged.h5; status=$$?; \
 	echo "converged-curve-map: wall time $$(( $$(date +%s) - start )) s, load average after: $$(cut -d' ' -f1-3 /proc/loadavg)"; \
 	exit $$status
 

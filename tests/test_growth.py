@@ -166,6 +166,8 @@ def test_growth_cli_json_and_file(tmp_path, client):
     (["--wavelengths", "0.03", "--speeds", "20,1e308"], "--speeds"),  # every speed, not only the first
     (["--wavelengths", "0.03", "--probe-amplitude", "1"], "--probe-amplitude"),
     (["--wavelengths", "0.03", "--probe-amplitude", "1e-300"], "--probe-amplitude"),  # was 0 / 0, exit 0
+    (["--wavelengths", "0.03", "--probes-per-passage", "0"], "--probes-per-passage"),
+    (["--wavelengths", "0.03,0.05", "--probes-per-passage", "3"], "--probes-per-passage"),
     (["--wavelengths", "0.03", "--scheduler", "localhost"], "--scheduler"),
     (["--wavelengths", "0.03", "--scheduler", "tcp://localhost:99999"], "--scheduler"),
 ])

@@ -222,3 +222,17 @@ def test_a_rail_pair_file_holds_the_transfer_matrix_and_its_modes(tmp_path):
     assert share[0, 0, 0, 0] > 0.5 and share[1, 1, 0, 0] > 0.5, "mode 1 mostly rail 1"
     assert info["mode_verdict"][0][0][0] == "grows"
     assert "rail pair" in format_growth_info(info)
+
+
+def test_a_multisine_map_names_its_probe_groups_and_a_single_probe_map_does_not(tmp_path):
+    """--probes-per-passage: the file (attribute probe_groups_m, JSON) and the JSON (probe_groups_m) name the
+    wavelengths of each probe passage and how a member's amplitude is set; a map of one wavelength per passage
+    writes neither (its file is today's)."""
+    scenario = _measured_scenario(tmp_path / "site")
+    plain = write_growth(tmp_path / "plain.h5", _growth_map(), scenario)
+    assert "probe_groups_m" not in open_growth(plain).attrs and "probe_groups_m" not in _growth_map().summary()
+    growth = _growth_map()
+    growth.probe_groups = ((0.03, 0.05),)
+    ds = open_growth(write_growth(tmp_path / "multi.h5", growth, scenario))
+    assert json.loads(ds.attrs["probe_groups_m"]) == [[0.03, 0.05]] == growth.summary()["probe_groups_m"]
+    assert ds.attrs["probe_component_amplitude"] == "probe_amplitude_m / the members of its group"

@@ -33,23 +33,28 @@ MIN_SETTLED_WINDOWS = 2
 LENGTH_CHECK_FRACTION = 2.0 / 3.0
 
 
-def wavelength_component(line: np.ndarray, x_m: np.ndarray, wavelength_m: float, harmonics: int = HARMONICS) -> complex:
+def wavelength_component(line: np.ndarray, x_m: np.ndarray, wavelength_m: float, harmonics: int = HARMONICS,
+                         others: tuple = ()) -> complex:
     """The complex amplitude C of the fundamental in the least-squares fit
     line(x) ~ c + sum_{n=1..harmonics} Re(C_n e^{i n k x}), k = 2 pi / lambda, C = C_1. The harmonics
     are fitted too because over a rail that holds no whole number of wavelengths they are not
-    orthogonal to the fundamental, and the wear of a probe has them (its 2k part grows with b0^2)."""
-    k = 2.0 * math.pi / wavelength_m
+    orthogonal to the fundamental, and the wear of a probe has them (its 2k part grows with b0^2).
+    `others`: the other wavelengths of a multi-sine probe, each fitted with its harmonics in the same
+    least-squares fit (probe_groups keeps them resolvable from lambda)."""
     columns = [np.ones_like(x_m)]
-    for n in range(1, harmonics + 1):
-        columns += [np.cos(n * k * x_m), np.sin(n * k * x_m)]
+    for wavelength in (wavelength_m,) + tuple(others):
+        k = 2.0 * math.pi / wavelength
+        for n in range(1, harmonics + 1):
+            columns += [np.cos(n * k * x_m), np.sin(n * k * x_m)]
     coefficients, *_ = np.linalg.lstsq(np.column_stack(columns), np.asarray(line, dtype=float), rcond=None)
     a, b = coefficients[1], coefficients[2]
     return complex(a, -b)   # a cos + b sin = Re((a - i b) e^{ikx})
 
 
-def ratio_of(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, wavelength_m: float) -> complex:
-    """H = W / Z fitted over the whole of the lines given."""
-    return wavelength_component(wear, x_m, wavelength_m) / wavelength_component(probe, x_m, wavelength_m)
+def ratio_of(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, wavelength_m: float, others: tuple = ()) -> complex:
+    """H = W / Z fitted over the whole of the lines given (with the `others` of a multi-sine probe)."""
+    return (wavelength_component(wear, x_m, wavelength_m, others=others)
+            / wavelength_component(probe, x_m, wavelength_m, others=others))
 
 
 @dataclass(frozen=True)
@@ -69,11 +74,13 @@ def window_cells(wavelength_m: float, dx_m: float) -> int:
     return max(1, round(m * wavelength_m / dx_m))
 
 
-def settled_ratio(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, wavelength_m: float) -> Settled:
+def settled_ratio(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, wavelength_m: float,
+                  others: tuple = ()) -> Settled:
     """H on the settled part of the lines (the module's criterion). `x_m` evenly spaced cell centres in the
-    rolling direction (decreasing for a backward passage: its rail is entered at its end)."""
+    rolling direction (decreasing for a backward passage: its rail is entered at its end). `others`: the
+    other wavelengths of a multi-sine probe, fitted with lambda in every window (lambda's own windows)."""
     wear, probe, x_m = (np.asarray(a, dtype=float) for a in (wear, probe, x_m))
-    whole = ratio_of(wear, probe, x_m, wavelength_m)
+    whole = ratio_of(wear, probe, x_m, wavelength_m, others)
     n = x_m.size
     cells = window_cells(wavelength_m, abs(float(x_m[1] - x_m[0]))) if n > 1 else n + 1
     count = n // cells
@@ -81,11 +88,11 @@ def settled_ratio(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, waveleng
     if count < MIN_SETTLED_WINDOWS:
         return Settled(nan, math.nan, 0, whole)
     windows = [ratio_of(wear[n - (i + 1) * cells:n - i * cells], probe[n - (i + 1) * cells:n - i * cells],
-                        x_m[n - (i + 1) * cells:n - i * cells], wavelength_m) for i in range(count)]
+                        x_m[n - (i + 1) * cells:n - i * cells], wavelength_m, others) for i in range(count)]
     best = None
     for k in range(MIN_SETTLED_WINDOWS - 1, count):
         first = n - (k + 1) * cells
-        tail = ratio_of(wear[first:], probe[first:], x_m[first:], wavelength_m)
+        tail = ratio_of(wear[first:], probe[first:], x_m[first:], wavelength_m, others)
         if not all(abs(h - tail) <= SETTLED_TOLERANCE * abs(tail) for h in windows[:k + 1]):
             break
         best = (tail, first, k + 1)

@@ -377,6 +377,10 @@ def growth(
                                          "the element length along x: the reference and every b0 probe again, "
                                          "each several times a passage's cost); comma-separated or none "
                                          "(default amplitude,length)."),
+    probes_per_passage: int = typer.Option(1, "--probes-per-passage", help="Multi-sine probes: up to this many "
+                                           "wavelengths in one probe passage, each at b0 / its group's members, "
+                                           "grouped so that each is resolvable on its settled windows "
+                                           "(docs/growth.md, Multi-sine probes; default 1: one wavelength each)."),
     workers: Optional[int] = typer.Option(None, "--workers", help="Local worker processes (default: the cores)."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", help="An existing Dask scheduler, tcp://HOST:PORT."),
     no_progress: bool = typer.Option(False, "--no-progress", help="No progress bar."),
@@ -395,7 +399,7 @@ def growth(
     import numpy as np
 
     from corrugate.studies.growth import (DEFAULT_PROBE_AMPLITUDE_M, LINEARITY_TOLERANCE, growth_map, parse_checks,
-        parse_values, passage_count, plan_tasks, write_growth)
+        map_probe_groups, parse_values, passage_count, plan_tasks, write_growth)
     from corrugate.support.errors import PASSAGE_FAILURE_EXIT_CODE
     from corrugate.cli.progress import points_progress
     from corrugate.runner.simulation import check_output_path
@@ -420,10 +424,10 @@ def growth(
     wavelength_list = parse_values(wavelengths, "--wavelengths")
     amplitude = DEFAULT_PROBE_AMPLITUDE_M if probe_amplitude is None else probe_amplitude
     check_list = parse_checks(checks)
-    plan_tasks(model, speed_list, wavelength_list, amplitude, check_list)
+    plan_tasks(model, speed_list, wavelength_list, amplitude, check_list, probes_per_passage)
     with dask_client(workers, scheduler) as client, points_progress(enabled=not no_progress) as progress:
         result = growth_map(model, speed_list, wavelength_list, client, amplitude, progress=progress,
-                            checks=check_list)
+                            checks=check_list, probes_per_passage=probes_per_passage)
     change = result.linearity_relative_change
     if np.any(np.isfinite(change)):  # NaN where a passage failed or without the amplitude check
         worst = float(np.nanmax(change))
@@ -439,7 +443,8 @@ def growth(
     if result.failures:  # the map is complete but for these points: say which, and exit 3
         for line in result.failures:
             typer.echo(f"failed: {' '.join(line.split())}", err=True)
-        passages = passage_count(len(speed_list), len(wavelength_list), len(model.wheels), check_list)
+        passages = passage_count(len(speed_list), len(map_probe_groups(wavelength_list, probes_per_passage)),
+                                 len(model.wheels), check_list)
         typer.echo(f"error: {len(result.failures)} of {passages} passages of the map could not be computed; their "
                    "points are NaN", err=True)
         raise typer.Exit(PASSAGE_FAILURE_EXIT_CODE)

@@ -44,6 +44,12 @@ trailing wheelset runs over the probe and one real passage's wear of the leading
 twice one wheelset's H to within |H| / (2 S) relative. A real passage is then that many axles: the rates
 per MGT count the tonnage of all of them (`axles_per_passage` in the file and the JSON).
 
+With multi-sine probes (probes_per_passage > 1) the wavelengths share probe passages in the groups of
+corrugate.analysis.probe_groups, each member at b0 / its group's members (the sum has the single probe's mean
+and at most its peak to trough: the contact's excursion is the single probe's; the amplitude check halves
+every member), and each member's H is fitted with the group's others and their harmonics
+in every window of its own; every check and the single-rail probes run per group instead of per wavelength.
+
 With contact.grid: converged every passage (the references and the probes) runs on the Richardson pair
 (corrugate.runner.converged_run) and H is formed from the extrapolated wear on the pair's coarse cells; the
 grid check is refused there (the pair is the grid's own check).
@@ -68,6 +74,7 @@ import numpy as np
 
 from corrugate.analysis.growth_estimate import (LENGTH_CHECK_FRACTION, SETTLED_TOLERANCE, WINDOW_MIN_M, growth_of,
     rail_pair_modes, reason_names, settled_ratio, shorter_rail, verdicts)
+from corrugate.analysis.probe_groups import probe_groups
 from corrugate.analysis.traffic import growth_rates
 from corrugate.io.growth_file import GROWTH_FORMAT, NOT_JUDGED, UNRESOLVED_REASONS, write_growth_dataset
 from corrugate.physics.dynamics import impulse_test_peaks_Hz
@@ -109,31 +116,39 @@ DEFAULT_CHECKS = ("amplitude", "length")
 
 @dataclass
 class Task:
-    """One passage: the reference (probe_amplitude_m = 0) or a probe at one wavelength, on every rail
-    (probe_rail None) or on one rail of two; on the scenario's contact grid or (fine_grid) on the grid with
-    half the element length along x."""
+    """One passage: the reference (probe_amplitude_m = 0) or a probe at one wavelength (a tuple of them: a
+    multi-sine probe, each member at probe_amplitude_m / its members), on every rail (probe_rail None) or on
+    one rail of two; on the scenario's contact grid or (fine_grid) on the grid with half the element length
+    along x."""
 
     speed_m_per_s: float
-    wavelength_m: Optional[float]
+    wavelength_m: Optional[float | tuple]
     probe_amplitude_m: float
     scenario: dict
     probe_rail: Optional[int] = None
     fine_grid: bool = False
 
 
-def probe_scenario(base: dict, speed_m_per_s: float, wavelength_m: Optional[float], amplitude_m: float,
+def probe_scenario(base: dict, speed_m_per_s: float, wavelength_m: Optional[float | tuple], amplitude_m: float,
                    width_m: float, rail: Optional[int] = None, fine_grid: bool = False) -> dict:
     """The scenario's plain dict for one passage at a constant speed, with a probe of Eq. (20) if a
-    wavelength is given (on `rail` only if given); `fine_grid`: half the contact element length along x,
-    twice the elements (the same contact grid's extent)."""
+    wavelength is given (on `rail` only if given); a tuple of wavelengths: a multi-sine probe, one Eq. (20)
+    per member at amplitude_m / its members (the sum has the single probe's mean and at most its peak to
+    trough); `fine_grid`: half the contact element length along x, twice the elements (the same contact
+    grid's extent)."""
     data = copy.deepcopy(base)
     data["passages"] = 1
     data["speed"] = {"constant_m_per_s": float(speed_m_per_s)}
     if wavelength_m is not None:
-        probe = {"kind": "periodic", "wavelength_m": float(wavelength_m), "width_m": width_m, "amplitude_m": amplitude_m}
-        if rail is not None:
-            probe["rail"] = rail
-        data["irregularities"] = list(data.get("irregularities") or []) + [probe]
+        members = wavelength_m if isinstance(wavelength_m, tuple) else (wavelength_m,)
+        share = amplitude_m if len(members) == 1 else amplitude_m / len(members)
+        probes = []
+        for member in members:
+            probe = {"kind": "periodic", "wavelength_m": float(member), "width_m": width_m, "amplitude_m": share}
+            if rail is not None:
+                probe["rail"] = rail
+            probes.append(probe)
+        data["irregularities"] = list(data.get("irregularities") or []) + probes
     if fine_grid:
         contact = data.setdefault("contact", {})
         contact["element_length_m"] = 0.5 * float(contact["element_length_m"])
@@ -164,9 +179,10 @@ def parse_checks(text: Optional[str]) -> tuple:
 
 
 def passage_count(speeds: int, wavelengths: int, rails: int, checks) -> int:
-    """The passages of a map: per speed a reference (and one on the fine grid), per point the probe at b0,
-    at b0 / 2 (amplitude check), on each rail alone (two rails) and, for the grid check, the probe (and each
-    rail alone) again on the fine grid."""
+    """The passages of a map: per speed a reference (and one on the fine grid), per point (per probe group
+    with multi-sine probes: `wavelengths` counts the groups) the probe at b0, at b0 / 2 (amplitude check), on
+    each rail alone (two rails) and, for the grid check, the probe (and each rail alone) again on the fine
+    grid."""
     probes = 1 + ("amplitude" in checks) + (2 if rails == 2 else 0)
     per_grid = 1 + (2 if rails == 2 else 0)
     if "grid" in checks:
@@ -174,10 +190,23 @@ def passage_count(speeds: int, wavelengths: int, rails: int, checks) -> int:
     return speeds * (1 + wavelengths * probes)
 
 
+def map_probe_groups(wavelengths_m: list[float], probes_per_passage: int) -> list[tuple]:
+    """The map's probe passages per speed and rail: one wavelength each (probes_per_passage 1), else the
+    multi-sine groups of corrugate.analysis.probe_groups. InputError naming the option if it is not 1 to the
+    map's wavelengths."""
+    if isinstance(probes_per_passage, bool) or not isinstance(probes_per_passage, int) \
+            or not 1 <= probes_per_passage <= max(1, len(wavelengths_m)):
+        raise InputError("--probes-per-passage", f"must be a whole number from 1 to the map's {len(wavelengths_m)} "
+                                                 f"wavelengths (got {probes_per_passage!r})")
+    return probe_groups(wavelengths_m, probes_per_passage)
+
+
 def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float],
-               probe_amplitude_m: float = DEFAULT_PROBE_AMPLITUDE_M, checks=DEFAULT_CHECKS) -> list[Task]:
-    """Every passage of the map (passage_count), validated. InputError naming the option if a speed or a
-    wavelength does not fit the scenario."""
+               probe_amplitude_m: float = DEFAULT_PROBE_AMPLITUDE_M, checks=DEFAULT_CHECKS,
+               probes_per_passage: int = 1) -> list[Task]:
+    """Every passage of the map (passage_count), validated; `probes_per_passage` > 1: multi-sine probes of
+    at most that many wavelengths (corrugate.analysis.probe_groups). InputError naming the option if a
+    speed or a wavelength does not fit the scenario."""
     for option, values in (("--speeds", speeds_m_per_s), ("--wavelengths", wavelengths_m)):
         if not values:
             raise InputError(option, "no value given")
@@ -187,8 +216,9 @@ def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     for v in speeds_m_per_s:
         if not MIN_SPEED_M_PER_S <= v <= MAX_SPEED_M_PER_S:
             raise InputError("--speeds", f"must be {MIN_SPEED_M_PER_S:g} to {MAX_SPEED_M_PER_S:g} m/s (got {v:g} m/s)")
+    groups = map_probe_groups(wavelengths_m, probes_per_passage)
     rails = len(scenario.wheels)
-    require_count("--wavelengths", passage_count(len(speeds_m_per_s), len(wavelengths_m), rails, checks), MAX_POINTS,
+    require_count("--wavelengths", passage_count(len(speeds_m_per_s), len(groups), rails, checks), MAX_POINTS,
                   f"passages ({len(speeds_m_per_s)} speeds x {len(wavelengths_m)} wavelengths, {rails} rail(s), "
                   f"checks {', '.join(checks) or 'none'})")
     low, high = PROBE_AMPLITUDE_RANGE_M
@@ -217,7 +247,8 @@ def plan_tasks(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     for v in speeds_m_per_s:
         for fine in grids:
             tasks.append(Task(v, None, 0.0, probe_scenario(base, v, None, 0.0, width, fine_grid=fine), None, fine))
-        for wavelength in wavelengths_m:
+        for group in groups:
+            wavelength = group[0] if len(group) == 1 else group
             for fine in grids:
                 probes = [(probe_amplitude_m, None)]
                 if "amplitude" in checks and not fine:
@@ -301,6 +332,7 @@ class GrowthMap:
     ratio_whole_interior: Optional[np.ndarray] = None  # H of the whole interior (the earlier estimator)
     transfer: Optional[np.ndarray] = None            # two rails: H_ij (wheel i, probe rail j, speed, wavelength)
     mode_unresolved_reasons: Optional[np.ndarray] = None  # two rails: per mode (mode, speed, wavelength)
+    probe_groups: tuple = ()          # multi-sine probes: the wavelengths of each probe passage (empty: one each)
 
     @property
     def relative_growth_per_passage(self) -> np.ndarray:
@@ -368,7 +400,8 @@ class GrowthMap:
                                                               if self.ratio_whole_interior is not None
                                                               else np.full(growth.shape, math.nan)),
                "linearity_relative_change": _json_values(self.linearity_relative_change),
-               "linearity_tolerance": LINEARITY_TOLERANCE, "failures": list(self.failures)}
+               "linearity_tolerance": LINEARITY_TOLERANCE, "failures": list(self.failures),
+               **({"probe_groups_m": [list(group) for group in self.probe_groups]} if self.probe_groups else {})}
         if self.transfer is not None:
             values, vectors = self.modes
             out.update({"transfer_matrix": {"real": _json_values(self.transfer.real),
@@ -397,12 +430,17 @@ def _sign_changes(reference: np.ndarray, other: np.ndarray) -> np.ndarray:
 
 
 def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float], client,
-               probe_amplitude_m: float = DEFAULT_PROBE_AMPLITUDE_M, progress=None, checks=DEFAULT_CHECKS) -> GrowthMap:
+               probe_amplitude_m: float = DEFAULT_PROBE_AMPLITUDE_M, progress=None, checks=DEFAULT_CHECKS,
+               probes_per_passage: int = 1) -> GrowthMap:
     """Run every passage of the map on the Dask `client` and form H per (speed, wavelength) on the settled
-    part of each rail, judged on `checks`. `progress(done, total, done, total)` after each passage
-    (corrugate.cli.progress.points_progress)."""
+    part of each rail, judged on `checks`; `probes_per_passage` > 1: multi-sine probes (map_probe_groups),
+    each member's H fitted with the group's others in every window. `progress(done, total, done, total)`
+    after each passage (corrugate.cli.progress.points_progress)."""
     checks = tuple(checks)
-    tasks = plan_tasks(scenario, speeds_m_per_s, wavelengths_m, probe_amplitude_m, checks)
+    tasks = plan_tasks(scenario, speeds_m_per_s, wavelengths_m, probe_amplitude_m, checks, probes_per_passage)
+    groups = map_probe_groups(wavelengths_m, probes_per_passage)
+    group_of = {group[j]: (group[0] if len(group) == 1 else group, group[:j] + group[j + 1:])
+                for group in groups for j in range(len(group))}
     base_dir = str(scenario._base_dir)
     futures = [client.submit(run_task, t.scenario, base_dir, pure=False) for t in tasks]
     for count, _ in enumerate(as_they_finish(futures, lambda: None), start=1):
@@ -436,44 +474,47 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
 
     def response(result, ref, wheel, probe_wheel, wavelength):
         """The settled fit and the shorter rail's of the probe's own part of wear and profile (the scenario's
-        rail may have that wavelength too: the reference is subtracted)."""
+        rail may have that wavelength too: the reference is subtracted), with the other members of its
+        multi-sine probe fitted beside it."""
+        others = group_of[wavelength][1]
         w = np.asarray(result["wear"][wheel]) - np.asarray(ref["wear"][wheel])
         z = np.asarray(result["profile"][probe_wheel]) - np.asarray(ref["profile"][probe_wheel])
         x = np.asarray(result["x"])
         if sign < 0:  # a backward passage enters the rail at its end: the lines in the rolling direction
             w, z, x = w[::-1], z[::-1], x[::-1]
-        return (settled_ratio(w, z, x, wavelength),
-                settled_ratio(shorter_rail(w), shorter_rail(z), shorter_rail(x), wavelength).ratio)
+        return (settled_ratio(w, z, x, wavelength, others),
+                settled_ratio(shorter_rail(w), shorter_rail(z), shorter_rail(x), wavelength, others).ratio)
 
     for i, v in enumerate(speeds_m_per_s):
         for j, wavelength in enumerate(wavelengths_m):
-            keys = [k for k in passages if k[0] == v and k[1] == wavelength]
+            probe = group_of[wavelength][0]  # the passages' key: the wavelength, or its multi-sine group
+            keys = [k for k in passages if k[0] == v and k[1] == probe]
             if any("failure" in passages[k] for k in keys) or any("failure" in reference[(v, k[4])] for k in keys):
                 failed[i, j] = True  # no H where a passage of it cannot be computed
                 continue
             ref, ref_fine = reference[(v, False)], reference.get((v, True))
             for w in range(rails):  # each rail's own ratio: the in-phase probe is on every rail
-                fit, short = response(passages[(v, wavelength, probe_amplitude_m, None, False)], ref, w, w, wavelength)
+                fit, short = response(passages[(v, probe, probe_amplitude_m, None, False)], ref, w, w, wavelength)
                 settled[w, i, j] = np.isfinite(fit.ratio)  # else the whole interior's rate, marked not settled
                 est["ratio"][w, i, j] = fit.ratio if settled[w, i, j] else fit.whole_interior_ratio
                 est["whole"][w, i, j], start[w, i, j] = fit.whole_interior_ratio, fit.start_m
                 est["short"][w, i, j] = short
                 if "amplitude" in checks:
-                    half, _ = response(passages[(v, wavelength, 0.5 * probe_amplitude_m, None, False)], ref, w, w,
+                    half, _ = response(passages[(v, probe, 0.5 * probe_amplitude_m, None, False)], ref, w, w,
                                        wavelength)
                     half_settled[w, i, j] = np.isfinite(half.ratio)  # else the check fails (below)
                     est["half"][w, i, j] = half.ratio if half_settled[w, i, j] else half.whole_interior_ratio
                 if "grid" in checks:
-                    fine, _ = response(passages[(v, wavelength, probe_amplitude_m, None, True)], ref_fine, w, w,
+                    fine, _ = response(passages[(v, probe, probe_amplitude_m, None, True)], ref_fine, w, w,
                                        wavelength)
                     est["fine"][w, i, j] = fine.ratio
                 if rails == 2:
                     for p in range(rails):  # H_wp: rail w's response to the probe on rail p alone
-                        fit, short = response(passages[(v, wavelength, probe_amplitude_m, p + 1, False)], ref, w, p,
+                        fit, short = response(passages[(v, probe, probe_amplitude_m, p + 1, False)], ref, w, p,
                                               wavelength)
                         matrix["ratio"][w, p, i, j], matrix["short"][w, p, i, j] = fit.ratio, short
                         if "grid" in checks:
-                            fine, _ = response(passages[(v, wavelength, probe_amplitude_m, p + 1, True)], ref_fine,
+                            fine, _ = response(passages[(v, probe, probe_amplitude_m, p + 1, True)], ref_fine,
                                                w, p, wavelength)
                             matrix["fine"][w, p, i, j] = fine.ratio
     for name in fields:
@@ -492,7 +533,7 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     axle = traffic_of(scenario.wear.scale, scenario.canonical(), static, [])["axle_load_t"]
     common = {"probe_amplitude_m": probe_amplitude_m, "probe_width_m": probe_width_m(scenario), "rolling_sign": sign,
               "wear_scale": float(scenario.wear.scale), "axle_load_t": axle, "failures": failures, "checks": checks,
-              "axles": scenario.vehicle.axles}
+              "axles": scenario.vehicle.axles, "probe_groups": tuple(groups) if probes_per_passage > 1 else ()}
     if rails == 1:
         return GrowthMap(speeds, wavelengths, est["ratio"][0], est["half"][0], **common,
                          unresolved_reasons=reasons[0], settled_start_m=start[0], ratio_whole_interior=est["whole"][0])
@@ -522,7 +563,11 @@ def _judge(ratio: np.ndarray, settled: np.ndarray, variants: dict, checks) -> np
 def _passage_name(task: Task) -> str:
     if task.wavelength_m is None:
         return "the reference passage" + (" on the fine grid" if task.fine_grid else "")
-    return (f"the probe of {task.wavelength_m:g} m, b0 = {task.probe_amplitude_m:g} m"
+    if isinstance(task.wavelength_m, tuple):
+        wavelengths = "the multi-sine probe of " + ", ".join(f"{w:g}" for w in task.wavelength_m) + " m"
+    else:
+        wavelengths = f"the probe of {task.wavelength_m:g} m"
+    return (f"{wavelengths}, b0 = {task.probe_amplitude_m:g} m"
             + ("" if task.probe_rail is None else f" on rail {task.probe_rail} alone")
             + (" on the fine grid" if task.fine_grid else ""))
 
@@ -586,6 +631,9 @@ def write_growth(path: str | Path, growth: GrowthMap, scenario, command_line: st
                "rolling_direction": growth.rolling_sign,
                "wear_scale": float(scenario.wear.scale), "axle_load_t": growth.axle_load_t,
                **({} if growth.axles == 1 else {"axles_per_passage": growth.axles}),
+               **({} if not growth.probe_groups else {
+                   "probe_groups_m": json.dumps([list(group) for group in growth.probe_groups]),
+                   "probe_component_amplitude": "probe_amplitude_m / the members of its group"}),
                "command_line": command_line,
                "impulse_test_peaks_Hz": json.dumps(frequencies if growth.wheels else frequencies[0]),
                "impulse_test_speed_m_per_s": at,
