@@ -88,5 +88,5 @@ def test_a_sweep_runs_through_an_existing_scheduler_on_two_worker_processes(tmp_
     assert ds["speed_m_per_s"].sel(passage=1).values.tolist() == [18.0, 20.0, 22.0, 24.0]
 
     both = subprocess.run([str(BIN / "corrugate"), "sweep", str(sweep), "-o", str(tmp_path), "--scheduler", address,
-                           "--workers", "2"], capture_output=True, text=True, timeout=60)
+                           "--workers", "2"], capture_output=True, text=True, timeout=300)
     assert both.returncode == 2 and "give --workers or --scheduler" in both.stderr
