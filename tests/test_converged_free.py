@@ -22,7 +22,7 @@ from corrugate.physics.contact.converged import converged_steady
 from corrugate.physics.contact.friction import Coulomb, Exponential
 from corrugate.physics.contact.friction_memory import FrictionMemory
 from corrugate.physics.contact.grid import Creepage
-from corrugate.physics.contact.grid_choice import MAX_CHECK_HALVINGS, TARGET_RATIO, ConvergedGrid, carter_friction
+from corrugate.physics.contact.grid_choice import FREE_WHEELSET_MAX_WIDTH_M, MAX_CHECK_HALVINGS, TARGET_RATIO, ConvergedGrid, carter_friction
 from corrugate.physics.contact.solver import FastContactSolver
 from corrugate.physics.rail_grid import interior_slice
 from corrugate.physics.wear import depth_per_work
@@ -68,13 +68,17 @@ def _torque_of(xi: float) -> float:
 def test_a_free_wheelsets_pair_is_the_pair_of_its_steady_creepage(xi):
     """A free wheelset driven by the torque that creepage xi carries (0.15 and 0.80 of f Fn) rolls steadily
     at xi: the pair's pick finds it by the root-finder of the passages' start (settle_on_steady_rolling) and
-    picks the pair that xi prescribed picks (0.2 / 0.1 mm and 0.8 / 0.4 mm). Tolerances: the root-finder
+    picks the element lengths that xi prescribed picks (0.2 / 0.1 mm and 0.8 / 0.4 mm), on rows of at most
+    FREE_WHEELSET_MAX_WIDTH_M (0.4 mm: the paper's 0.8 mm halved; prescribed keeps 0.8 mm). Tolerances: the root-finder
     stops at a torque residual of 1e-3 of r |Fx|, so Fx within 1e-3 and xi within 1e-3 / (the creep curve's
     relative slope, >= 0.3 up to 80 % of f Fn): 1 % on xi (measured 2e-9 at 15 %, 2.6e-5 at 80 %); the pair is a power of two
     of the element, so equal."""
     prescribed, _ = pick_pair(scenario_from_dict(_data(xi=xi)))
     choice, basis = pick_pair(scenario_from_dict(_data(torque=_torque_of(xi))))
-    assert (choice.coarse, choice.fine) == (prescribed.coarse, prescribed.fine)
+    assert (choice.coarse.dx, choice.fine.dx) == (prescribed.coarse.dx, prescribed.fine.dx)
+    assert prescribed.coarse.dy == pytest.approx(0.8e-3) and prescribed.coarse.ny == 21
+    assert choice.coarse.dy == choice.fine.dy == pytest.approx(FREE_WHEELSET_MAX_WIDTH_M)
+    assert choice.coarse.ny == choice.fine.ny == 42, "the same 16.8 mm patch across"
     assert basis.rolling == "free wheelset's steady rolling"
     for wheel in basis.wheels:
         assert wheel.creepage.longitudinal == pytest.approx(xi, rel=0.01)
@@ -160,15 +164,12 @@ def test_a_free_wheelsets_converged_passage_meets_the_energy_balance(free_passag
 
 @pytest.mark.long
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="not met: the halved pair changes the mean wear by -2.06 % / -1.99 %, "
-                                       "and the next halving by +1.96 % / +2.22 % (docs/contact.md, Converged passages)")
 def test_a_halving_of_a_free_wheelsets_pair_changes_its_wear_by_less_than_2_percent(free_passage):
     """The issue's criterion on the free wheelset of the test above: the pair 0.4 / 0.2 mm is to change each
-    wheel's mean wear per passage by less than 2 %. Not met: measured -2.06 % / -1.99 % (wheels 1 / 2;
-    -1.71 % / -1.98 % at 20.70 kN m), against -0.82 % at the prescribed creepage. The steady problem says the
-    same (benchmarks/pair_halving.py: the centre line's extrapolated steady wear changes by -1.98 %), and
-    the pair refined once (0.4 / 0.2 mm) fails too: its halving changes the mean wear by +1.96 % / +2.22 %.
-    Strict: a pair that meets the criterion here makes this test fail until the mark is removed."""
+    wheel's mean wear per passage by less than 2 %. On rows of 0.4 mm (FREE_WHEELSET_MAX_WIDTH_M) measured
+    +0.59 % / +0.29 % (wheels 1 / 2). On the paper's 0.8 mm rows it was not met: -2.06 % / -1.99 %, and the
+    pair refined once +1.96 % / +2.22 %; the 0.8 mm rows' creep force error of about +-0.25 %, amplified in
+    the creepage at the fixed force of a torque, made the wear oscillate (docs/contact.md, Converged passages)."""
     data, simulation, record = free_passage
     halved = ConvergedSimulation(scenario_from_dict(data), halvings=1)
     other = next(halved.passages())

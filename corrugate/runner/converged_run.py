@@ -6,7 +6,8 @@ P0 cos(delta) (Eq. 5) on the scenario's explicit grid, at its Eq. (2) (or stated
 wheelset, at those where it rolls steadily under its drive torque: the creep force and the contact's
 length give Carter's slip-zone length w; the coarse grid has dx = dx_explicit / 2^m, the largest with
 w / dx >= SLIP_ELEMENTS (the wheel needing the finest decides), the fine grid dx / 2, both over the
-explicit grid's patch with its element width.
+explicit grid's patch with its element width (a free wheelset's halved to at most
+grid_choice.FREE_WHEELSET_MAX_WIDTH_M).
 
 The run's rail surface lives on the coarse grid's cells (its results file, x_m and every per-step dataset
 are the coarse passage's; the analysed length and the run-in are rounded to whole coarse cells). Passage k

@@ -34,7 +34,8 @@ from corrugate.physics.contact import ContactAreaAtGridEdge, Creepage, SolverDid
 from corrugate.physics.contact.converged import lateral_profile
 from corrugate.physics.contact.friction import friction_law
 from corrugate.physics.contact.grid import ContactGrid
-from corrugate.physics.contact.grid_choice import (HALVING_MARGIN, MAX_CHECK_HALVINGS, ConvergedGrid, carter_friction,
+from corrugate.physics.contact.grid_choice import (FREE_WHEELSET_MAX_WIDTH_M, HALVING_MARGIN, MAX_CHECK_HALVINGS,
+                                                   ConvergedGrid, carter_friction,
                                                    contact_half_length, converged_grid, halving_change)
 from corrugate.physics.contact.rolling import RollingStep, quadratic_gap
 from corrugate.physics.contact.solver import FastContactSolver, FFTContactSolver
@@ -214,7 +215,8 @@ def carter_pair(scenario):
         wheels.append(WheelBasis(w.number, creepages_used[i], float(f["Fn_N"]), force, coefficient))
         try:
             choices.append(converged_grid(grid, f["Fn_N"], float(np.hypot(*force)), coefficient,
-                                          contact_half_length(grid, step.pressure)))
+                                          contact_half_length(grid, step.pressure),
+                                          max_width_m=None if omega is None else FREE_WHEELSET_MAX_WIDTH_M))
         except ValueError as error:
             raise InputError("contact.grid", f"converged: wheel {w.number} at its static load: {error}") from None
     basis = PairBasis("free wheelset's steady rolling" if omega is not None else "stated creepages", tuple(wheels),

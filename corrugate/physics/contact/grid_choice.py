@@ -8,7 +8,8 @@ sqrt(1 - |F| / (f Fn))), a the contact's half-length; 1.1 mm of a 14 mm contact 
 single grid meets a ratio of 0.97 only at q of about w / 40 (0.025 mm there).
 
 The strategy here is Richardson extrapolation in q from a nested pair of grids, refined along the
-rolling direction only (the element width stays, the ratio does not depend on it): a coarse grid of
+rolling direction only (the element width stays, the ratio does not depend on it; a free wheelset's rows
+are at most FREE_WHEELSET_MAX_WIDTH_M wide, for its creep force): a coarse grid of
 element length dx <= w / SLIP_ELEMENTS and a fine one of dx / 2, both with the step of one element;
 any quantity Q (frictional power, wear per rail cell) is taken as 2 Q(dx/2) - Q(dx). The extrapolated
 power ratio's distance from one (its continuum value) is the method's error estimate.
@@ -18,6 +19,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Optional
 
 import numpy as np
 
@@ -32,6 +34,15 @@ SLIP_ELEMENTS = 5.0
 
 #: the extrapolated power ratio a converged grid must reach
 TARGET_RATIO = 0.97
+
+#: the widest element of a free wheelset's pair [m]. At the fixed creep force of a torque the creepage
+#: follows the creep force's grid error amplified by the creep curve's relative slope (about 0.3 at 80 %
+#: of f Fn). On rows of 0.8 mm the steady creep force at fixed creepage carries an error of about +-0.25 %
+#: that changes sign with dx (+0.06 / +0.25 / -0.11 % against rows of 0.2 mm at dx 0.4 / 0.2 / 0.1 mm);
+#: on rows of 0.4 mm it is within 0.07 % and at dx 0.1 mm within 0.01 %, and the free wheelset's halving
+#: of its 0.8 / 0.4 mm pair changes the mean wear by +0.59 / +0.29 % instead of -2.06 / -1.99 %
+#: (docs/contact.md, Converged passages)
+FREE_WHEELSET_MAX_WIDTH_M = 0.4e-3
 
 #: the largest change of a wheel's extrapolated steady wear that a halving of a pair may make in the
 #: steady halving check (runner.pair_choice.steady_halving): half the issue's 2 % on the wear per passage
@@ -108,19 +119,24 @@ def resolving_element_length(slip_length_m: float, paper_dx_m: float, ratio: flo
 
 
 def converged_grid(grid: ContactGrid, normal_force_N: float, creep_force_N: float, friction: float,
-                   half_length_m: float, slip_elements: float = SLIP_ELEMENTS) -> ConvergedGrid:
+                   half_length_m: float, slip_elements: float = SLIP_ELEMENTS,
+                   max_width_m: Optional[float] = None) -> ConvergedGrid:
     """The Richardson pair for a contact of this load, creep force |F| and half-length along the rolling
     direction (from a solve on `grid`, the scenario's explicit grid: the creep force converges much
     faster than the frictional power, 0.154 / 0.151 / 0.151 of f Fn on 0.8 / 0.4 / 0.2 mm). The pair
-    covers the same patch as `grid` (nx dx kept), with its element width."""
+    covers the same patch as `grid` (nx dx and ny dy kept), with its element width halved until it is at
+    most `max_width_m` (None: the grid's width)."""
     if not (normal_force_N > 0.0 and friction > 0.0 and half_length_m > 0.0):
         raise ValueError("the normal force, the friction coefficient and the contact length must be positive")
     fraction = abs(creep_force_N) / (friction * normal_force_N)
     slip = carter_slip_length(half_length_m, fraction)
     dx = element_length(slip, grid.dx, slip_elements)
     nx = round(grid.nx * grid.dx / dx)
-    coarse = ContactGrid(nx, grid.ny, dx, grid.dy)
-    fine = ContactGrid(2 * nx, grid.ny, dx / 2.0, grid.dy)
+    ny, dy = grid.ny, grid.dy
+    while max_width_m is not None and dy > max_width_m * (1.0 + 1e-9):
+        ny, dy = 2 * ny, dy / 2.0
+    coarse = ContactGrid(nx, ny, dx, dy)
+    fine = ContactGrid(2 * nx, ny, dx / 2.0, dy)
     return ConvergedGrid(coarse, fine, slip, fraction)
 
 
