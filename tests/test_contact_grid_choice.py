@@ -12,8 +12,8 @@ import pytest
 from contact_cases import PAPER_MATERIAL, FRICTION, SPEED
 from corrugate.physics.contact import ContactGrid, Creepage
 from corrugate.physics.contact.converged import converged_steady, lateral_profile, steady_on
-from corrugate.physics.contact.grid_choice import (TARGET_RATIO, ConvergedGrid, carter_slip_length, contact_half_length,
-    converged_grid, element_length, halving_change, resolving_element_length)
+from corrugate.physics.contact.grid_choice import (FREE_WHEELSET_MAX_WIDTH_M, TARGET_RATIO, ConvergedGrid,
+    carter_slip_length, contact_half_length, converged_grid, element_length, halving_change, resolving_element_length)
 from corrugate.scenario import paper
 from tests.oracles.rolling import carter_force_ratio
 
@@ -83,3 +83,31 @@ def test_halving_change_is_richardsons_second_order_remainder(a, b):
         return q0 * (1.0 + a * x + b * x * x)
     expected = (1.0 - b * h * h / 8.0) / (1.0 - b * h * h / 2.0) - 1.0
     assert halving_change(q(h), q(h / 2), q(h / 4)) == pytest.approx(expected, rel=1e-9, abs=1e-12)
+
+
+def test_a_width_bound_halves_the_rows_over_the_same_patch():
+    """converged_grid's max_width_m (a free wheelset's FREE_WHEELSET_MAX_WIDTH_M): the paper's 21 rows of 0.8 mm
+    become 42 of 0.4 mm on both grids of the pair, the patch across kept exactly (16.8 mm); without the bound
+    the rows stay; the element length is the same either way (it follows the slip zone only)."""
+    grid = ContactGrid(21, 21, 0.8e-3, 0.8e-3)
+    bounded = converged_grid(grid, 1.029e5, 0.8 * 0.3 * 1.029e5, 0.3, 7.0e-3, max_width_m=FREE_WHEELSET_MAX_WIDTH_M)
+    free = converged_grid(grid, 1.029e5, 0.8 * 0.3 * 1.029e5, 0.3, 7.0e-3)
+    assert (free.coarse.ny, free.coarse.dy) == (21, 0.8e-3)
+    for g in (bounded.coarse, bounded.fine):
+        assert g.ny == 42 and g.dy == pytest.approx(0.4e-3) and g.ny * g.dy == pytest.approx(16.8e-3, rel=1e-12)
+    assert (bounded.coarse.dx, bounded.fine.dx) == (free.coarse.dx, free.fine.dx)
+
+
+@pytest.mark.long
+@pytest.mark.slow
+def test_rows_of_the_free_wheelsets_width_give_the_creep_force_of_narrower_rows():
+    """The premise of FREE_WHEELSET_MAX_WIDTH_M, steady rolling of the paper's tangent contact at xi = -2.5984e-3
+    on dx = 0.2 mm (benchmarks/contact_row_width.py): rows of 0.4 mm give the Fx of rows of 0.2 mm within 0.1 %
+    (measured 0.07 %), the paper's 0.8 mm rows are off by more than 0.2 % (measured +0.25 %), and the power
+    ratio does not depend on the rows (within 1e-3; measured 1.5e-4)."""
+    from benchmarks.contact_row_width import solve
+
+    wide, bounded, narrow = solve(84, 21), solve(84, 42), solve(84, 84)
+    assert abs(bounded["Fx_N"] / narrow["Fx_N"] - 1.0) < 1e-3
+    assert abs(wide["Fx_N"] / narrow["Fx_N"] - 1.0) > 2e-3
+    assert abs(wide["power_ratio"] - narrow["power_ratio"]) < 1e-3
