@@ -15,7 +15,10 @@ runs twice over the same surface: on the coarse grid over the coarse cells, and 
 surface repeated onto cells of dx / 2 (each coarse cell split in two of its depth, so both grids roll over
 the same piecewise-constant rail and the pair differs in the contact's discretisation and the rolling step
 only, including the track model's integration step). A free wheelset turns in each of the two passages
-under that grid's own creep forces (its own settled start and motion). The wear the passage leaves on each
+under that grid's own creep forces (its own settled start and motion). The fine passage's first steady
+solve starts its fixed point from the coarse passage's first steady traction repeated onto the fine cells
+(ContactSolver.steady_start: the same fixed point and stopping test as from zero, in about 3/4 of the
+steps). The wear the passage leaves on each
 coarse cell is Richardson's 2 w_fine - w_coarse, w_fine the fine wear averaged onto the coarse cells; the
 frictional and creep work likewise, and the power ratio is the ratio of the extrapolated works, whose
 distance from one (its continuum value) is the error estimate. Loads, creep forces, creepages, the
@@ -115,6 +118,9 @@ class ConvergedSimulation(Simulation):
                 return None
             return lambda s, _n: on_step(min(n_coarse, round((offset + s) * n_coarse / total)), n_coarse)
         coarse = self.coarse._passage(k, surface, part(0))
+        for coarse_wheel, fine_wheel in zip(self.coarse.setup.wheels, self.fine.setup.wheels):
+            start = coarse_wheel.solver.first_steady_traction
+            fine_wheel.solver.steady_start = None if start is None else repeated_onto_fine(start)
         fine = self.fine._passage(k, repeated_onto_fine(surface), part(n_coarse))
         return extrapolated_record(coarse, fine, surface, self.setup.grid)
 

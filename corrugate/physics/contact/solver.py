@@ -62,6 +62,12 @@ class ContactSolver(ABC):
         self.slip_iterations = 0  # slip-velocity iterations of the last solve (0 for Coulomb)
         self.slip_tolerance = SLIP_TOLERANCE  # of the slip-velocity iteration: CONTACT's 1e-3
         self._slip_state: tuple[np.ndarray, np.ndarray] | None = None  # the last solve's slip speed and mu
+        #: a traction (2, ny, nx) [Pa] that the next steady solve's fixed point starts from instead of zero,
+        #: set by a caller and used once (steady; reset() keeps it): the fixed point and its stop are the same
+        #: from any start
+        self.steady_start: np.ndarray | None = None
+        #: the traction of the first steady solve since reset() (None before it)
+        self.first_steady_traction: np.ndarray | None = None
         self.kernels = InfluenceKernels.build(grid, material)
         self._border = grid.border_mask()
 
@@ -155,23 +161,33 @@ class ContactSolver(ABC):
         """Steady rolling: the traction that repeats itself from one rolling step to the next. For a
         velocity-dependent law the slip-velocity iteration around steady Coulomb problems with the bound
         mu(s_k) p_3, each warm-started from the last (CONTACT's steady rolling, T=3). ahead: u' of a
-        rolling step other than one element (stepped_rolling.py), else previous_displacement."""
+        rolling step other than one element (stepped_rolling.py), else previous_displacement. The fixed
+        point starts from `steady_start` if a caller set it (on the contact, zero elsewhere; used once), else
+        from zero traction."""
+        start, self.steady_start = self.steady_start, None
+        if start is not None:
+            start = np.where(np.asarray(pressure) > 0.0, start, 0.0)
         if not self.friction_law.velocity_dependent:
-            return self.steady_fixed_point(pressure, rigid_slip, ahead=ahead)
-        last: dict[str, np.ndarray | None] = {"traction": None}
+            solution = self.steady_fixed_point(pressure, rigid_slip, initial_traction=start, ahead=ahead)
+        else:
+            last: dict[str, np.ndarray | None] = {"traction": start}
 
-        def solve(bound, first, loose):  # each a fixed point of steps at the steady tolerance
-            solution = self.steady_fixed_point(pressure, rigid_slip, bound=bound, initial_traction=last["traction"],
-                                               ahead=ahead)
-            last["traction"] = solution.traction
-            return solution
+            def solve(bound, first, loose):  # each a fixed point of steps at the steady tolerance
+                found = self.steady_fixed_point(pressure, rigid_slip, bound=bound, initial_traction=last["traction"],
+                                                ahead=ahead)
+                last["traction"] = found.traction
+                return found
 
-        return self._iterate(pressure, solve, time_step_s, speed_m_per_s, steady=True)
+            solution = self._iterate(pressure, solve, time_step_s, speed_m_per_s, steady=True)
+        if self.first_steady_traction is None:
+            self.first_steady_traction = solution.traction
+        return solution
 
     def reset(self) -> None:
         """Forget what earlier solves left behind (factors, warm starts): a passage starts afresh, so
         that a resumed run repeats an uninterrupted one bit for bit."""
         self._slip_state = None
+        self.first_steady_traction = None
 
     #: fixed point of transient steps reached when its estimated distance to the fixed point, from the
     #: contraction rate of the steps, is below this times max |p_tau|
