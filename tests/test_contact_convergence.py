@@ -123,6 +123,7 @@ class LinearContraction:
         self.fixed_point = np.ones((2,) + grid.shape)
         self.steady_tolerance = 1e-8
         self.steady_rate_window = 3
+        self.inexact_steady = False
 
     def previous_displacement(self, traction, pressure):
         return traction

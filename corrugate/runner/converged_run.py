@@ -18,7 +18,8 @@ only, including the track model's integration step). A free wheelset turns in ea
 under that grid's own creep forces (its own settled start and motion). The fine passage's first steady
 solve starts its fixed point from the coarse passage's first steady traction repeated onto the fine cells
 (ContactSolver.steady_start: the same fixed point and stopping test as from zero, in about 3/4 of the
-steps). The wear the passage leaves on each
+steps), and both grids' steady solves take their steps far from the fixed point no tighter than their
+change needs (ContactSolver.inexact_steady: the same stop, about 0.6 of the Gauss-Seidel sweeps). The wear the passage leaves on each
 coarse cell is Richardson's 2 w_fine - w_coarse, w_fine the fine wear averaged onto the coarse cells; the
 frictional and creep work likewise, and the power ratio is the ratio of the extrapolated works, whose
 distance from one (its continuum value) is the error estimate. Loads, creep forces, creepages, the
@@ -89,6 +90,8 @@ class ConvergedSimulation(Simulation):
         if dense_pair:
             _dense_pair(self.coarse)
             _dense_pair(self.fine)
+        for wheel in self.coarse.setup.wheels + self.fine.setup.wheels:
+            wheel.solver.inexact_steady = True
         n = self.coarse.initial_surface_depth_m.shape[-1]
         if self.fine.initial_surface_depth_m.shape[-1] != 2 * n or \
                 self.fine.setup.run_in_steps != 2 * self.coarse.setup.run_in_steps:

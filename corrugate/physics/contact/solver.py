@@ -196,9 +196,26 @@ class ContactSolver(ABC):
     #: successive changes whose ratios give the contraction rate (the largest of them is taken)
     steady_rate_window = 3
 
+    #: True: each step of the fixed point is solved only to INEXACT_FRACTION of the last step's change where
+    #: that is looser than the tolerance asked of the steps (and at most steady_tolerance): the same fixed
+    #: point and stopping test, the steps far from it solved no tighter than their change needs (the
+    #: converged pair's solvers, runner/converged_run.py; False keeps every step at the tolerance asked)
+    inexact_steady = False
+
+    #: an inexact step's tolerance as a fraction of the last step's change (relative to max |p_tau|)
+    INEXACT_FRACTION = 0.01
+
     def _set_step_tolerance(self, relative_tolerance: float) -> None:
         """Solve the remaining transient steps of the fixed point at least this tightly. The reference
         solves them to its own accuracy."""
+
+    def _step_tolerance(self) -> float | None:
+        """The relative tolerance the backend solves the fixed point's steps to (None: the reference's own
+        accuracy, which inexact_steady leaves alone)."""
+        return None
+
+    def _put_step_tolerance(self, relative_tolerance: float) -> None:
+        """Solve the next steps to this relative tolerance, looser or tighter (inexact_steady)."""
 
     def steady_fixed_point(self, pressure: np.ndarray, rigid_slip: np.ndarray, max_steps: int = 5000,
                            bound: np.ndarray | None = None,
@@ -212,36 +229,49 @@ class ContactSolver(ABC):
         Since each step's own error is carried through the fixed point amplified by 1 / (1 - r), the
         fast backend then solves the steps to 0.1 tol (1 - r). bound: |p_tau| <= bound instead of f p_3;
         initial_traction: the start instead of zero; ahead(traction, pressure): u' instead of
-        previous_displacement (a rolling step other than one element)."""
+        previous_displacement (a rolling step other than one element). With inexact_steady a step after
+        the first is solved to max(asked, min(tol, INEXACT_FRACTION c)), c the last step's relative change
+        and `asked` the tolerance above; the stop is the same."""
         relative_tolerance = self.steady_tolerance
         window = self.steady_rate_window
         traction = np.zeros((2,) + self.grid.shape) if initial_traction is None else initial_traction
         changes: list[float] = []
         estimate = np.inf
         displacement_ahead = self.previous_displacement if ahead is None else ahead
-        for _ in range(max_steps):
-            previous = displacement_ahead(traction, pressure)
-            if bound is None:
-                solution = self.tangential_step(pressure, rigid_slip, previous, initial_traction=traction)
-            else:
-                solution = self._bounded_step(pressure, rigid_slip, previous, traction, bound)
-            scale = float(np.hypot(solution.traction[0], solution.traction[1]).max())
-            change = float(np.abs(solution.traction - traction).max())
-            traction = solution.traction
-            if change == 0.0:
-                return solution
-            if not scale > 0.0:
-                continue
-            changes.append(change / scale)
-            if len(changes) <= window:
-                continue
-            recent = changes[-window - 1:]
-            rate = max(b / a for a, b in zip(recent[:-1], recent[1:]))
-            if rate < 1.0:
-                estimate = changes[-1] / (1.0 - rate)
-                if estimate <= relative_tolerance:
+        asked = self._step_tolerance() if self.inexact_steady else None
+        try:
+            for _ in range(max_steps):
+                if asked is not None and changes:
+                    self._put_step_tolerance(max(asked, min(relative_tolerance, self.INEXACT_FRACTION * changes[-1])))
+                previous = displacement_ahead(traction, pressure)
+                if bound is None:
+                    solution = self.tangential_step(pressure, rigid_slip, previous, initial_traction=traction)
+                else:
+                    solution = self._bounded_step(pressure, rigid_slip, previous, traction, bound)
+                scale = float(np.hypot(solution.traction[0], solution.traction[1]).max())
+                change = float(np.abs(solution.traction - traction).max())
+                traction = solution.traction
+                if change == 0.0:
                     return solution
-                self._set_step_tolerance(0.1 * relative_tolerance * (1.0 - rate))
+                if not scale > 0.0:
+                    continue
+                changes.append(change / scale)
+                if len(changes) <= window:
+                    continue
+                recent = changes[-window - 1:]
+                rate = max(b / a for a, b in zip(recent[:-1], recent[1:]))
+                if rate < 1.0:
+                    estimate = changes[-1] / (1.0 - rate)
+                    if estimate <= relative_tolerance:
+                        return solution
+                    if asked is not None:
+                        self._put_step_tolerance(asked)
+                    self._set_step_tolerance(0.1 * relative_tolerance * (1.0 - rate))
+                    if asked is not None:
+                        asked = self._step_tolerance()
+        finally:
+            if asked is not None:
+                self._put_step_tolerance(asked)
         raise SolverDidNotConverge(
             f"transient steps did not settle to steady rolling in {max_steps} steps (estimated distance to "
             f"the fixed point {estimate:.2g} of max |p_tau|, tolerance {relative_tolerance:g})")
@@ -291,6 +321,12 @@ class FastContactSolver(ContactSolver):
     def _set_step_tolerance(self, relative_tolerance):
         """Tighten only; steady() restores the transient steps' tolerance afterwards."""
         self._tangential.relative_tolerance = min(self._tangential.relative_tolerance, relative_tolerance)
+
+    def _step_tolerance(self):
+        return self._tangential.relative_tolerance
+
+    def _put_step_tolerance(self, relative_tolerance):
+        self._tangential.relative_tolerance = relative_tolerance
 
     def _solve_normal(self, gap, normal_force):
         return self._normal.solve(gap, normal_force)
