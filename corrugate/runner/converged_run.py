@@ -19,8 +19,8 @@ under that grid's own creep forces (its own settled start and motion). The fine 
 solve starts its fixed point from the coarse passage's first steady traction repeated onto the fine cells
 (ContactSolver.steady_start: the same fixed point and stopping test as from zero, in about 3/4 of the
 steps), and both grids' steady solves take their steps far from the fixed point no tighter than their
-change needs (ContactSolver.inexact_steady: the same stop, about 0.6 of the Gauss-Seidel sweeps). The wear the passage leaves on each
-coarse cell is Richardson's 2 w_fine - w_coarse, w_fine the fine wear averaged onto the coarse cells; the
+change needs (ContactSolver.inexact_steady: the same stop, about 0.6 of the Gauss-Seidel sweeps). The
+wear the passage leaves on each coarse cell is Richardson's 2 w_fine - w_coarse, w_fine the fine wear averaged onto the coarse cells; the
 frictional and creep work likewise, and the power ratio is the ratio of the extrapolated works, whose
 distance from one (its continuum value) is the error estimate. Loads, creep forces, creepages, the
 wheelset's motion and spectra are the coarse passage's.
