@@ -33,6 +33,10 @@ lint: $(STAMP) ## the layer contract (lint-imports), ruff and mypy
 	$(BIN)/ruff check
 	$(BIN)/mypy
 
+# pytest's two workers take a core each: OpenBLAS's own threads (2 per process here) then only spin against the
+# other worker (the fig5 impulse test: 64.5 s of CPU with 2 threads, 15.2 s with 1, tests/cpu_time.py)
+ONE_THREAD := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
+
 # lint first, and beside it (the other core) the numba kernels compiled into their cache, which pytest's
 # two workers would otherwise each compile anew in a fresh clone; then every test but the long ones on both cores
 KERNELS_LOG := $(VENV)/compile_kernels.log
@@ -44,16 +48,16 @@ endef
 
 test: $(STAMP) ## lint (the kernels compile beside it), then every test but the long ones on both cores
 	$(lint_and_compile)
-	$(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=40 -m "not long"
+	$(ONE_THREAD) $(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=40 -m "not long"
 
 # the convergence and reproduction checks of 30 s or more each (marker `long`), which `make test` leaves out
 test-long: $(STAMP) ## the long convergence checks (marker long) that make test leaves out, on both cores
-	$(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=15 -m long
+	$(ONE_THREAD) $(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=15 -m long
 
 # the quick tier: every test but the slow, subprocess and cluster ones (markers in pyproject.toml)
 test-fast: $(STAMP) ## lint (the kernels compile beside it), then the quick tier: no slow, subprocess or cluster tests
 	$(lint_and_compile)
-	$(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=15 -m "not slow and not subprocess and not cluster"
+	$(ONE_THREAD) $(BIN)/python -m pytest -q -n 2 --dist worksteal --durations=15 -m "not slow and not subprocess and not cluster"
 
 # every benchmark of benchmarks/ (each prints its own key=value lines)
 bench: $(STAMP) ## every benchmark of benchmarks/ (key=value lines)

@@ -5,6 +5,11 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
 
+# The one Dask cluster of each pytest process, defined here once: imported into several test modules, a
+# session-scoped fixture is one fixture per module, and each module's cluster lived (its idle worker
+# processes polling) until the session ended.
+from dask_cluster import client  # noqa: E402,F401
+
 
 CLUSTER_FIXTURES = {"client", "threads_client"}  # tests/dask_cluster.py, tests/test_error_reporting.py
 

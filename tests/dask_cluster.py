@@ -1,5 +1,6 @@
-"""One LocalCluster of two single-threaded worker processes for the sweep and growth tests (each
-cluster costs seconds to start on the 2-core machine), made by corrugate.runner.engine.dask_client."""
+"""One LocalCluster of two single-threaded worker processes per pytest process for the sweep and growth
+tests (each cluster costs seconds to start on the 2-core machine), made by corrugate.runner.engine.dask_client;
+tests/conftest.py imports the fixture, so every test module shares it."""
 
 from __future__ import annotations
 

@@ -14,7 +14,7 @@ from corrugate.runner.simulation import Simulation
 from corrugate.scenario.loading import scenario_from_dict
 from corrugate.scenario.parameter_sets import load_parameter_set
 from corrugate.support.errors import InputError
-from dask_cluster import client, scheduler_address  # noqa: F401 - the session's cluster
+from dask_cluster import scheduler_address
 
 SPEED = 22.222
 STEP = 0.8e-3

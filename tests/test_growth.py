@@ -14,7 +14,7 @@ from typer.testing import CliRunner
 import corrugate
 from corrugate.analysis.metrics import drift_m
 from corrugate.cli.app import app
-from dask_cluster import client, scheduler_address  # noqa: F401 - the session's cluster
+from dask_cluster import scheduler_address
 from corrugate.scenario.loading import load_scenario, scenario_from_dict
 from corrugate.io.growth_file import open_growth
 from corrugate.analysis.growth_estimate import wavelength_component

@@ -16,7 +16,6 @@ from corrugate.analysis.growth_estimate import (SETTLED_TOLERANCE, growth_of, ra
 from corrugate.io.growth_file import NOT_JUDGED, UNRESOLVED_REASONS
 from corrugate.studies.growth import CHECKS, DEFAULT_CHECKS, GrowthMap, parse_checks, passage_count
 from corrugate.support.errors import InputError
-from dask_cluster import client  # noqa: F401 - the session's cluster
 
 DX = 0.8e-3
 

@@ -17,7 +17,6 @@ from corrugate import open_results
 from corrugate.runner.simulation import run
 from corrugate.scenario.loading import scenario_from_dict
 
-from dask_cluster import client, scheduler_address  # noqa: F401 - the session's cluster
 
 SPEED_M_PER_S = 22.222
 WAVELENGTH_M = 0.04

@@ -15,7 +15,6 @@ from corrugate.analysis.probe_groups import conflict, probe_groups, window_lengt
 from corrugate.physics.irregularities import periodic
 from corrugate.studies.growth import DEFAULT_CHECKS, map_probe_groups, passage_count, probe_scenario
 from corrugate.support.errors import InputError
-from dask_cluster import client  # noqa: F401 - the session's cluster
 
 DX = 0.8e-3
 #: the free-wheelset curve map's wavelengths (make converged-curve-map)

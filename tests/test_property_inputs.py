@@ -287,7 +287,7 @@ def test_any_export_options_write_csv_or_are_refused_in_one_line(tiny_results, w
 
 # --- sweep files and the sweep / growth options (issue 11 item 1) -------------------------------------
 
-from dask_cluster import client, scheduler_address  # noqa: E402,F401 - the session's cluster
+from dask_cluster import scheduler_address  # noqa: E402
 
 SWEEP_PATHS = ["wear.scale", "speed.constant_m_per_s", "passages", "irregularities.0.wavelength_m",
                "irregularities.0.amplitude_m", "irregularities.1.depth_m", "irregularities.1.start_m",

@@ -15,7 +15,7 @@ from typer.testing import CliRunner
 import corrugate
 from corrugate.cli.app import app
 from corrugate.io.results import partial_path
-from dask_cluster import client, scheduler_address  # noqa: F401 - the session's cluster
+from dask_cluster import scheduler_address
 from corrugate.scenario.loading import scenario_from_dict
 from corrugate.support.errors import InputError
 from corrugate.studies.sweep import load_sweep, run_sweep, set_dotted

@@ -17,7 +17,6 @@ import numpy as np
 import pytest
 
 from corrugate.io.results import PER_WHEEL, open_results
-from dask_cluster import client  # noqa: F401 - the session's cluster
 from corrugate.runner.simulation import Simulation, run
 from corrugate.scenario.loading import scenario_from_dict
 
