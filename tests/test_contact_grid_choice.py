@@ -47,6 +47,7 @@ def test_element_length_halves_the_paper_element_until_the_slip_zone_is_resolved
 
 
 @pytest.mark.slow
+@pytest.mark.long  # in make test-long: make test's budget (README); the tangent pair's criteria are test_contact_energy_account.py's
 def test_curve_like_adhesion_pair_meets_the_criteria():
     """Tangent contact at xi = -2.54e-3 (0.80 of f Fn): the pair is the paper's 0.8 mm and 0.4 mm; the
     extrapolated ratio is >= 0.97 (0.9959 measured: 0.8807 / 0.9383), and the pair one halving finer

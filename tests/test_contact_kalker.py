@@ -41,7 +41,8 @@ def coefficients_on_grid(ratio: float, n: int) -> dict:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("ratio", [0.5, 1.0, 2.0])
+@pytest.mark.parametrize("ratio", [pytest.param(0.5, marks=pytest.mark.long), 1.0,
+                                   pytest.param(2.0, marks=pytest.mark.long)])  # 0.5, 2.0: make test-long (budget)
 def test_creep_coefficients_converge_to_kalkers_table(ratio):
     """C11, C22, C23 within 2% and C33 within 5% of the table after extrapolation (the issue's
     tolerances); the error of C11, C22 and C33 falls from n = 24 to n = 48."""

@@ -183,6 +183,7 @@ def test_grid_convergence_steady_power_on_two_grids(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.long  # in make test-long: make test's budget (README); the map against a run is test_growth.py's prediction test
 def test_growth_check_compares_the_growth_file_with_the_run(runs, tmp_path, client):  # noqa: F811
     """A growth file of the run's own speed and wavelength: the row's prediction is the file's value at
     that point, and growth_error is prediction / run - 1 (exact arithmetic on the numbers reported)."""

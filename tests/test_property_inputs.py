@@ -208,6 +208,7 @@ VALID_FIELDS = {
 @budget(25)
 @given(changes=st.dictionaries(st.sampled_from(sorted(VALID_FIELDS)), st.none(), min_size=1, max_size=4).flatmap(
     lambda keys: st.fixed_dictionaries({key: VALID_FIELDS[key] for key in keys})))
+@pytest.mark.long  # in make test-long: make test's budget (README); test_any_scenario_runs_with_finite_results_or_is_refused_in_one_line stays
 def test_scenarios_generated_as_valid_validate_and_run_to_finite_results(tmp_path_factory, changes):
     """Every example is in range, so `validate` must say ok and `run` must finish (exit 0) with finite
     results and non-negative wear: no refusal and no run-time guard is accepted here."""

@@ -105,6 +105,8 @@ def _family_tests(base: dict, fields: list[str], check_examples: int, run_exampl
 
 test_free_wheelset_keys_are_accepted_or_refused_in_one_line, test_free_wheelset_keys_run_or_are_refused = \
     _family_tests(FREE, FREE_FIELDS, 3, 12)
+# its runs in make test-long (make test's budget, README); the keys' validation stays in make test
+test_free_wheelset_keys_run_or_are_refused = pytest.mark.long(test_free_wheelset_keys_run_or_are_refused)
 test_friction_law_keys_are_accepted_or_refused_in_one_line, test_friction_law_keys_run_or_are_refused = \
     _family_tests(LAW, LAW_FIELDS, 15, 15)
 test_polach_memory_keys_are_accepted_or_refused_in_one_line, test_polach_memory_keys_run_or_are_refused = \

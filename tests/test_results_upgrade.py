@@ -66,8 +66,8 @@ def test_an_older_file_reads_in_todays_layout(tmp_path, kind):
 
 
 @pytest.mark.subprocess
-@pytest.mark.parametrize("kind", KINDS)
-def test_info_on_an_older_file_gives_what_8912826_gave(tmp_path, kind):
+@pytest.mark.parametrize("kind", [k if k == "free" else pytest.param(k, marks=pytest.mark.long) for k in KINDS])
+def test_info_on_an_older_file_gives_what_8912826_gave(tmp_path, kind):  # one, both: make test-long (budget)
     """`corrugate info --json` on the format-1 file equals, key by key, what 8912826 printed on it (exact:
     the same stored numbers through the same summaries; only the file's path differs)."""
     path = _old_file(tmp_path, kind)

@@ -102,6 +102,7 @@ def test_sigkill_mid_run_then_resume_equals_an_uninterrupted_run(tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.subprocess
+@pytest.mark.long  # in make test-long: make test's budget (README); the resume itself is test_sigkill_mid_run_then_resume_equals_an_uninterrupted_run's
 def test_resume_refuses_another_scenario_and_file_reads_with_xarray(tmp_path):
     import xarray as xr  # a dependency: a broken install fails here rather than skipping
     scenario = tmp_path / "tiny.yaml"
@@ -175,6 +176,7 @@ main()
 
 @pytest.mark.slow
 @pytest.mark.subprocess
+@pytest.mark.long  # in make test-long: make test's budget (README); test_writing_a_passage_changes_only_the_bytes_of_its_own_chunks checks the write's bytes quickly
 def test_sigkill_in_the_middle_of_writing_a_passage_loses_nothing_before_it(tmp_path):
     scenario = tmp_path / "tiny.yaml"
     scenario.write_text(SCENARIO.format(passages=4))

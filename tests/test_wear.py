@@ -34,7 +34,7 @@ def _run(tmp_path, name, data):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("elements", [21, 43])
+@pytest.mark.parametrize("elements", [21, pytest.param(43, marks=pytest.mark.long)])  # 43: make test-long (budget)
 def test_wear_of_a_passage_is_eq8_from_the_steady_tractions_and_slips(tmp_path, elements):
     """A smooth rail under the constant rig load (Eq. 18, zero amplitude): every step is the steady
     rolling state, so each interior cell (passed by all elements of its row) wears

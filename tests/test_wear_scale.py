@@ -24,6 +24,7 @@ def _wear_after(tmp_path, scale, passages, length_m=0.15, run_in_m=0.2):
 
 
 @pytest.mark.slow
+@pytest.mark.long  # in make test-long: make test's budget (README)
 def test_200_real_passages_as_1_at_scale_200_or_10_at_scale_20(tmp_path):
     """The Sec. 4.2 roughness (0.15 m of it after 0.2 m of run-in): the wear after one passage at S = 200
     and after ten at S = 20 agree within 2 % (RMS of the difference over the RMS of the wear; measured

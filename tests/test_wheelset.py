@@ -316,6 +316,7 @@ def test_settling_on_steady_rolling_finds_the_fixed_points_rotation():
     assert on_steady.settle_iterations < 10
 
 
+@pytest.mark.long  # in make test-long: make test's budget (README); settling under Coulomb friction is this file's other settling tests'
 def test_free_wheelset_with_falling_friction_starts_settled():
     """The falling law 0.3 -> 0.18 (CONTACT's veldep_fric law) on 21 x 21, where the fixed point of transient
     steps cycles between stick and slip (3000 steps leave 832 N m of torque residual, measured), settled on

@@ -32,7 +32,8 @@ def free_scenario(drive=0.0, length=0.08, passages=1, friction=0.3, **wheelset):
     })
 
 
-@pytest.mark.parametrize("drive, friction", [(0.0, 0.3), (4000.0, 0.3), (-4000.0, 0.3), (0.0, FALLING)])
+@pytest.mark.parametrize("drive, friction", [(0.0, 0.3), (4000.0, 0.3), (-4000.0, 0.3),
+                                              pytest.param(0.0, FALLING, marks=pytest.mark.long)])  # falling: make test-long (budget)
 def test_free_wheelset_run_balances_the_torque_and_matches_steady_contact(tmp_path, drive, friction):
     """A passage of the free wheelset on both smooth rails (both creepage terms, the track model under each
     rail): over the second half, r1 Fx1 + r2 Fx2 = T in the mean within 1 % of the larger r_i |Fx_i| (the
@@ -70,6 +71,7 @@ def test_free_wheelset_run_balances_the_torque_and_matches_steady_contact(tmp_pa
         assert r["angular_velocity_change_rad_per_s"].shape == (1, 2, steps) and r["axle_twist_rad"].shape == (1, 1, steps)  # (passage, axle, step)
 
 
+@pytest.mark.long  # in make test-long: make test's budget (README); a resume's bit-for-bit equality is test_store_resume.py's
 def test_free_wheelset_run_resumes_bit_for_bit(tmp_path):
     """Two passages over a periodic irregularity, stopped after the first and resumed, equal the run in one
     go exactly: each passage starts from its own settled rotation, nothing carries over."""
@@ -86,6 +88,7 @@ def test_free_wheelset_run_resumes_bit_for_bit(tmp_path):
         np.testing.assert_array_equal(whole[name], resumed[name])
 
 
+@pytest.mark.long  # in make test-long: make test's budget (README); the free wheelset's run is this file's torque-balance test's
 def test_a_seeded_twist_rate_is_the_passages_initial_state(tmp_path):
     """wheelset.initial_twist_rate_rad_per_s: each passage's first step has the settled rotation (both wheels
     at one rate) plus the stated twist rate, omega_1 - omega_2 = the seed (1e-12 rad/s, rounding) in both
@@ -144,6 +147,7 @@ def test_bad_wheelset_values_are_refused_in_one_line(tmp_path, wheelset, field):
     print(line)
 
 
+@pytest.mark.long  # in make test-long: make test's budget (README); backward running is test_simulation_direction.py's
 def test_backward_passage_of_a_free_wheelset(tmp_path):
     """A backward passage of the free wheelset on both smooth rails: the stored creepages and creep forces
     are in the rail's axes (longitudinal sign turned), so each wheel's mean longitudinal creepage and Fx are

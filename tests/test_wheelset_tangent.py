@@ -57,7 +57,7 @@ def test_tangent_track_contact_sees_zero_creepage(tmp_path):
     assert np.abs(r["creep_force_N"][0, :, :, 0].mean(axis=1)).max() < 15.0
 
 
-@pytest.mark.parametrize("drive", [4000.0, -4000.0])
+@pytest.mark.parametrize("drive", [4000.0, pytest.param(-4000.0, marks=pytest.mark.long)])  # braking: make test-long (budget)
 def test_tangent_track_drive_torque_is_shared_equally(tmp_path, drive):
     """With 4 kN m of traction or braking on tangent track: both wheels roll on r0 (the file's wheelset
     record), the mean torque balance r0 (Fx1 + Fx2) = T holds over the second half within 1 % of
