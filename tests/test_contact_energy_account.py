@@ -119,11 +119,12 @@ def _tangent_ratio(nx: int, xi: float) -> float:
 
 
 @pytest.mark.slow
-def test_tangent_contact_ratio_sequence_of_the_issue():
+@pytest.mark.parametrize("nx, expected", [(21, 0.362), (42, 0.603),
+                                          pytest.param(84, 0.786, marks=pytest.mark.long)])  # 84: make test-long (budget)
+def test_tangent_contact_ratio_sequence_of_the_issue(nx, expected):
     """At xi = -3.47e-4 (Fx = 0.15 mu N) the ratio on 0.8 / 0.4 / 0.2 mm along x (0.8 mm across) is the
     0.362 / 0.603 / 0.786 measured on issue 23 with its own script, within 1e-3 (its digits)."""
-    for nx, expected in ((21, 0.362), (42, 0.603), (84, 0.786)):
-        assert _tangent_ratio(nx, -3.47e-4) == pytest.approx(expected, abs=1e-3)
+    assert _tangent_ratio(nx, -3.47e-4) == pytest.approx(expected, abs=1e-3)
 
 
 @pytest.mark.slow

@@ -228,6 +228,7 @@ def test_coulomb_law_is_the_coefficient_path():
 FALLING = Exponential(fkin=0.18, c1=0.12, h1=0.1)
 
 
+@pytest.mark.long  # in make test-long: make test's budget (README); CONTACT's cases 1 and 3 check the law there
 def test_falling_law_agrees_with_clarabel_outer_iteration():
     """The paper's case on 11 x 11 with falling friction (0.3 -> 0.18, sabsh1 0.1 m/s): 12 transient
     steps from zero traction, the fast backend's element-local solve (mu(s) inside each element's
