@@ -47,6 +47,7 @@ def _downstream(results, bin_m=0.05):
 
 
 @pytest.mark.slow
+@pytest.mark.long  # the dipped weld's runs at three speeds: make test-long (budget); tests/test_defects.py runs the weld
 def test_the_frequency_stays_at_a_natural_frequency_of_the_track_while_the_wavelength_scales_with_speed(runs):
     """The strongest frequency v/lambda of the undulation downstream of the dip is within 10 % of one
     natural frequency of the track model (its linear analysis, not the run), the same one at all three
@@ -71,6 +72,7 @@ def test_the_frequency_stays_at_a_natural_frequency_of_the_track_while_the_wavel
 
 @pytest.mark.slow
 @pytest.mark.parametrize("speed", SPEEDS)
+@pytest.mark.long  # the dipped weld's runs at three speeds: make test-long (budget); tests/test_defects.py runs the weld
 def test_the_undulation_decays_with_distance_from_the_dip(runs, speed):
     """RMS in 0.1 m bins from the dip's end: the first exceeds the second, and 2.5 times the third.
     The track's resonances are damped, so the ringing the dip starts dies out; 2.5 leaves room for the
@@ -81,6 +83,7 @@ def test_the_undulation_decays_with_distance_from_the_dip(runs, speed):
 
 
 @pytest.mark.slow
+@pytest.mark.long  # the dipped weld's runs at three speeds: make test-long (budget); tests/test_defects.py runs the weld
 def test_nothing_changes_before_the_dip_beyond_the_contact_grids_reach(runs):
     """Causality: against the same run on the smooth rail, the load is identical until the contact
     centre reaches the dip, and the wear identical on every cell more than the contact grid's length
@@ -102,6 +105,7 @@ def test_nothing_changes_before_the_dip_beyond_the_contact_grids_reach(runs):
 
 
 @pytest.mark.slow
+@pytest.mark.long  # the dipped weld's runs at three speeds: make test-long (budget); tests/test_defects.py runs the weld
 def test_backward_traffic_mirrors_the_forward_undulation_to_lower_x(runs):
     """The dip placed at the mirror position and run backward: the wear is the forward wear reversed
     along the rail (and across it: the rail turned by 180 degrees), the undulation lies at lower x

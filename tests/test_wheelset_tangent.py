@@ -44,6 +44,7 @@ def test_settle_reaches_zero_creep_force_of_two_equal_undriven_wheels():
     assert motion.state[2] == pytest.approx(speed * offset / R0, rel=1e-6)
 
 
+@pytest.mark.long  # make test-long (budget): the drive-torque test runs the same tangent contact
 def test_tangent_track_contact_sees_zero_creepage(tmp_path):
     """Undriven on tangent track: the lateral creepage and spin the contact ran with are 0 on both wheels at
     every step (exactly: nothing changes them), and the mean longitudinal creepage is zero within settle's
