@@ -9,12 +9,10 @@ STAMP := $(VENV)/.installed
 	boundary-readings boundary-data dipped-weld receptance both-rails free-wheelset-sec41 free-wheelset-sec42 \
 	free-wheelset-dip growth growth-free-wheelset growth-free-wheelset-check growth-free-wheelset-tangent site converged-growth converged-curve-map bogie-tangent-map growth-claims
 
-# --no-compile: Python compiles the modules it imports on first use; byte-compiling every installed package up
-# front costs the fresh clone's setup time for files no run imports
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet --no-compile -e '.[test]'
+	$(BIN)/pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
 help: ## this list: every target with one line
