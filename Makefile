@@ -34,7 +34,9 @@ lint: $(STAMP) ## the layer contract (lint-imports), ruff and mypy
 	$(BIN)/mypy
 
 # pytest's two workers take a core each: OpenBLAS's own threads (2 per process here) then only spin against the
-# other worker (the fig5 impulse test: 64.5 s of CPU with 2 threads, 15.2 s with 1, tests/cpu_time.py)
+# other worker (the fig5 impulse test: 64.5 s of CPU with 2 threads, 15.2 s with 1, on the loaded machine:
+# OPENBLAS_NUM_THREADS=N $(BIN)/python -m pytest -p tests.cpu_time --cpu-time-report F
+#   tests/test_dynamics_impulse.py::test_fig5_table_peaks_are_the_natural_frequencies_of_each_reading)
 ONE_THREAD := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
 
 # lint first, and beside it (the other core) the numba kernels compiled into their cache, which pytest's
