@@ -1,4 +1,7 @@
-"""`corrugate contact`: the paper's case end to end, and bad input exits non-zero with one line."""
+"""`corrugate contact`: the paper's case end to end, and bad input exits non-zero with one line.
+
+Most tests invoke the command in-process (typer's CliRunner, the same app `python -m corrugate` runs); two
+start the real entry point as a subprocess: one steady case and one refusal."""
 
 import json
 import subprocess
@@ -14,11 +17,21 @@ from contact_cases import PAPER_MATERIAL
 from tests.oracles.hertz import hertz_contact
 
 CONFIGS = Path(__file__).resolve().parents[1] / "configs"
-pytestmark = pytest.mark.subprocess  # every test runs `python -m corrugate contact`
 
 
-def corrugate(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "corrugate", *map(str, args)], capture_output=True, text=True, cwd=cwd)
+def corrugate_process(*args):
+    """`python -m corrugate ARGS` in a subprocess: the installed entry point, its real stdout and stderr."""
+    return subprocess.run([sys.executable, "-m", "corrugate", *map(str, args)], capture_output=True, text=True)
+
+
+def corrugate(*args):
+    """`corrugate ARGS` in-process: returncode, stdout and stderr as corrugate_process gives them."""
+    from typer.testing import CliRunner
+
+    from corrugate.cli.app import app
+
+    result = CliRunner().invoke(app, [str(a) for a in args])
+    return subprocess.CompletedProcess(args, result.exit_code, result.stdout, result.stderr)
 
 
 def write_case(tmp_path, **changes):
@@ -35,10 +48,11 @@ def write_case(tmp_path, **changes):
 
 
 @pytest.mark.slow
+@pytest.mark.subprocess
 def test_steady_json_matches_hertz_and_names_every_key(tmp_path):
     """The JSON object carries the issue's keys; Fn is the imposed load to 1e-9 and pmax is Hertz's within
-    2% (the 21 x 21 grid's discretisation error, see test_contact_hertz)."""
-    run = corrugate("contact", CONFIGS / "contact_paper.yaml", "--json")
+    2% (the 21 x 21 grid's discretisation error, see test_contact_hertz). Through the entry point."""
+    run = corrugate_process("contact", CONFIGS / "contact_paper.yaml", "--json")
     assert run.returncode == 0, run.stderr
     out = json.loads(run.stdout)
     assert set(out) == {"Fn_N", "Fx_N", "Fy_N", "Mz_Nmm", "approach_mm", "pmax_MPa", "n_contact", "n_stick",
@@ -50,7 +64,6 @@ def test_steady_json_matches_hertz_and_names_every_key(tmp_path):
     assert 0 < out["n_stick"] < out["n_contact"]
 
 
-@pytest.mark.slow
 def test_transient_steps_and_arrays(tmp_path):
     """30 transient steps from zero: the creep force builds up monotonically towards steady rolling,
     and -o writes the arrays whose sum is the normal force (1e-9: the same numbers, stored)."""
@@ -77,7 +90,6 @@ def test_transient_steps_and_arrays(tmp_path):
     ({"normal_force_N": 2.0e6}, "contact grid"),
     ({"mode": "transient"}, "steps"),
 ])
-@pytest.mark.slow
 def test_bad_input_gives_one_line_and_exit_code_2(tmp_path, change, field):
     run = corrugate("contact", write_case(tmp_path, **change))
     assert run.returncode == 2
@@ -86,7 +98,6 @@ def test_bad_input_gives_one_line_and_exit_code_2(tmp_path, change, field):
     assert "Traceback" not in run.stderr
 
 
-@pytest.mark.slow
 def test_load_reaching_the_grid_edge_is_reported(tmp_path):
     """Twenty times the paper's load spreads the contact over the whole 16.8 mm grid: reported, never
     truncated."""
@@ -94,7 +105,6 @@ def test_load_reaching_the_grid_edge_is_reported(tmp_path):
     assert "edge of the potential contact grid" in run.stderr
 
 
-@pytest.mark.slow
 def test_output_in_missing_directory_is_refused_before_solving(tmp_path):
     run = corrugate("contact", CONFIGS / "contact_paper.yaml", "-o", tmp_path / "missing" / "out.h5")
     assert run.returncode == 2 and "--output" in run.stderr
@@ -102,8 +112,10 @@ def test_output_in_missing_directory_is_refused_before_solving(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.subprocess
 def test_not_yaml(tmp_path):
+    """Through the entry point: exit code 2 and one line on the real stderr, no traceback."""
     path = tmp_path / "bad.yaml"
     path.write_text("grid: [1, 2\n")
-    run = corrugate("contact", path)
+    run = corrugate_process("contact", path)
     assert run.returncode == 2 and "not a YAML file" in run.stderr and len(run.stderr.strip().splitlines()) == 1
