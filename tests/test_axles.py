@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from corrugate.physics.dynamics.axles import simulate_axles
+from corrugate.physics.dynamics.receptance import two_wheel_load_ratio
 from corrugate.runner.simulation import Simulation
 from corrugate.scenario.loading import scenario_from_dict
 from corrugate.scenario.parameter_sets import load_parameter_set
@@ -97,27 +98,6 @@ def test_load_spectrum_changes_where_half_wavelengths_fit_the_spacing(params):
     assert np.median(coupling[band]) > 0.05
 
 
-def two_wheel_ratio(params, frequencies_Hz, positions_m):
-    """|P1 with the second wheel / P1 alone| of two wheels on the rail at positions_m, the first excited by
-    an irregularity r under it (the phase condition of the dips): each wheel its quarter car (Mw, then Kc,
-    Cc to Mc) on the linearised Hertz spring k_H at the static load, the rail the track's receptances
-    alpha_qp (point and transfer at the axle spacing, receptance.transfer_receptances). With the wheel's
-    dynamic stiffness D_w (u = -P / D_w) the contact forces solve (a + alpha) P = -r, a = 1/k_H + 1/D_w, so
-    P1 / P1 alone = 1 / (1 - q), q = alpha_12 alpha_21 / ((a + alpha_11)(a + alpha_22)): the first wheel's load
-    dips where q is most nearly real and negative, 2 arg(alpha_12) - arg(a + alpha_11) - arg(a + alpha_22) = pi."""
-    from corrugate.physics.dynamics.model import contact_stiffness_N_per_m
-    from corrugate.physics.dynamics.receptance import transfer_receptances
-
-    alpha = transfer_receptances(params, frequencies_Hz, positions_m)
-    omega = 2.0 * np.pi * np.asarray(frequencies_Hz)
-    spring = params.suspension_stiffness_N_per_m + 1j * omega * params.suspension_damping_N_s_per_m
-    body = params.car_body_mass_kg * omega ** 2
-    wheel = -params.wheel_mass_kg * omega ** 2 - spring * body / (spring - body)
-    a = 1.0 / contact_stiffness_N_per_m(params, params.static_wheel_load_N) + 1.0 / wheel
-    q = alpha[0, 1] * alpha[1, 0] / ((a + alpha[0, 0]) * (a + alpha[1, 1]))
-    return np.abs(1.0 / (1.0 - q))
-
-
 def _dips(f, ratio, depth=0.995):
     """The frequencies of the local minima of `ratio` below `depth` (at least 0.5 % deep)."""
     return [float(f[i]) for i in range(1, f.size - 1) if ratio[i] < ratio[i - 1] and ratio[i] < ratio[i + 1]
@@ -127,8 +107,8 @@ def _dips(f, ratio, depth=0.995):
 @pytest.mark.slow
 def test_load_spectrum_dips_where_the_two_wheel_phase_condition_puts_them(params):
     """The dips of the first wheel's load spectrum with / without the second, 2.5 m apart at rest (the
-    simulation above: 238, 322 and 831 Hz), against the two-wheel model of two_wheel_ratio, computed from
-    the track's receptances and the quarter cars, not from the time integration. Each simulated dip between
+    simulation above: 238, 322 and 831 Hz), against the two-wheel model of receptance.two_wheel_load_ratio,
+    computed from the track's receptances and the quarter cars, not from the time integration. Each simulated dip between
     200 and 1000 Hz lies within 1 % of one of the model's (the spectrum's bins are 2.3 Hz apart, a dip is
     placed to half a bin, 0.5 % at 238 Hz; the Zhai integration's phase error and the Hertz spring's
     linearisation about a 1 um bump are smaller), and the model's dips are as many: measured 237.5 / 322.0 /
@@ -139,7 +119,7 @@ def test_load_spectrum_dips_where_the_two_wheel_phase_condition_puts_them(params
     band = (f > 200.0) & (f < 1000.0)
     simulated = _dips(f[band], ratio[band])
     fine = np.arange(200.0, 1000.0, 0.25)
-    predicted = _dips(fine, two_wheel_ratio(params, fine, [x, x - 2.5]))
+    predicted = _dips(fine, two_wheel_load_ratio(params, fine, [x, x - 2.5]))
     assert len(simulated) >= 3 and len(predicted) == len(simulated), (simulated, predicted)
     for dip in simulated:
         assert min(abs(p / dip - 1.0) for p in predicted) < 0.01, (dip, predicted)

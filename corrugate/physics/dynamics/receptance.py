@@ -130,6 +130,25 @@ def transfer_receptances(params: VehicleTrackParameters, frequencies_Hz, positio
     return values.reshape(count, count, -1)
 
 
+def two_wheel_load_ratio(params: VehicleTrackParameters, frequencies_Hz, positions_m,
+                         beam: RailBeam = PAPER_RAIL) -> np.ndarray:
+    """|P1 with the second wheel / P1 alone| of two wheels on the rail at positions_m, the first excited by an
+    irregularity r under it (the phase condition of the two-wheel dips, docs/dynamics.md, Several wheelsets):
+    each wheel its quarter car (Mw, then Kc, Cc to Mc) on the linearised Hertz spring k_H at the static load,
+    the rail the track's receptances alpha_qp (transfer_receptances). With the wheel's dynamic stiffness D_w
+    (u = -P / D_w) the contact forces solve (a + alpha) P = -r, a = 1/k_H + 1/D_w, so P1 / P1 alone =
+    1 / (1 - q), q = alpha_12 alpha_21 / ((a + alpha_11)(a + alpha_22)): the first wheel's load dips where q is
+    most nearly real and negative, 2 arg(alpha_12) - arg(a + alpha_11) - arg(a + alpha_22) = pi."""
+    alpha = transfer_receptances(params, frequencies_Hz, positions_m, beam)
+    omega = 2.0 * np.pi * np.asarray(frequencies_Hz)
+    spring = params.suspension_stiffness_N_per_m + 1j * omega * params.suspension_damping_N_s_per_m
+    body = params.car_body_mass_kg * omega ** 2
+    wheel = -params.wheel_mass_kg * omega ** 2 - spring * body / (spring - body)
+    a = 1.0 / contact_stiffness_N_per_m(params, params.static_wheel_load_N) + 1.0 / wheel
+    q = alpha[0, 1] * alpha[1, 0] / ((a + alpha[0, 0]) * (a + alpha[1, 1]))
+    return np.abs(1.0 / (1.0 - q))
+
+
 def point_receptances(params: VehicleTrackParameters, frequencies_Hz, positions_m,
                       beam: RailBeam = PAPER_RAIL) -> np.ndarray:
     """alpha(f) [m/N], complex, of the track alone for a force on the rail at each position (the point
