@@ -203,3 +203,69 @@ def test_growth_check_compares_the_growth_file_with_the_run(runs, tmp_path, clie
     assert row["growth_predicted"] == pytest.approx(float(ds["relative_growth_per_passage"].values.ravel()[0]),
                                                     rel=1e-12)
     assert math.isclose(row["growth_error"], row["growth_predicted"] / row["growth_run"] - 1.0, rel_tol=1e-12)
+
+
+def _growth_file(path, ratio, wear_scale, axles, speeds_m_per_s, wavelengths_m):
+    """A growth file of both rails holding the ratio H (wheel, speed, wavelength; the whole interior's too) and
+    the rates the growth study writes from it: |1 + H| - 1 per passage and dB per MGT at 13.6 t per axle,
+    `axles` per passage."""
+    import xarray as xr
+
+    from corrugate.analysis.traffic import growth_dB_per_mgt
+    from corrugate.io.growth_file import GROWTH_FORMAT, write_growth_dataset
+
+    dims = ("wheel", "speed", "wavelength")
+    ds = xr.Dataset(
+        {"relative_growth_per_passage": (dims, np.abs(1.0 + ratio) - 1.0),
+         "ratio_real": (dims, ratio.real), "ratio_imag": (dims, ratio.imag),
+         "ratio_whole_interior_real": (dims, ratio.real), "ratio_whole_interior_imag": (dims, ratio.imag),
+         "growth_dB_per_mgt": (dims, growth_dB_per_mgt(ratio, wear_scale, 13.6 * axles)),
+         "unresolved_reasons": (dims, np.zeros(ratio.shape, dtype=np.int8))},
+        coords={"wheel": ("wheel", np.array([1, 2])), "speed_m_per_s": ("speed", speeds_m_per_s),
+                "wavelength_m": ("wavelength", wavelengths_m)},
+        attrs={"format": GROWTH_FORMAT, "wear_scale": wear_scale, "axle_load_t": 13.6,
+               "impulse_test_peaks_Hz": "[[], []]", "model_frequencies_Hz": "[{}, {}]",
+               **({} if axles == 1 else {"axles_per_passage": axles})})
+    return write_growth_dataset(path, ds)
+
+
+def test_bogie_tangent_second_wheelset_finds_no_change_for_wheelsets_that_do_not_interact(tmp_path, capsys):
+    """paper.bogie_tangent --second-wheelset on maps made to be two independent wheelsets: the bogie's H is
+    ((1 + H / S)^2 - 1) S = 2 H + H^2 / S of the wheelset's H (each real passage of a wheelset multiplies the
+    amplitude by 1 + H / S; written here as the product, not by the program's formula), so the bogie's growth
+    differs from the program's independent wheelsets' by round-off (1e-12) and the dB per MGT of both maps,
+    which count every axle, agree to round-off (rtol 1e-9: dB of |1 + H / S| near 1). With a trailing map
+    (H_t, at one of the two speeds) the bogie's H is ((1 + H / S)(1 + H_t / S) - 1) S: compared at that speed
+    only, again to round-off. A wheelset map of other speeds is refused, exit 2."""
+    from paper.bogie_tangent import main
+
+    rng = np.random.default_rng(24)
+    scale = 100.0
+    ratio = 1e-3 * (rng.standard_normal((2, 2, 3)) + 1j * rng.standard_normal((2, 2, 3)))
+    speeds, wavelengths = np.array([22.222, 44.444]), np.array([0.02, 0.05, 0.1])
+    bogie_ratio = scale * ((1.0 + ratio / scale) ** 2 - 1.0)
+    bogie = _growth_file(tmp_path / "bogie.h5", bogie_ratio, scale, 2, speeds, wavelengths)
+    wheelset = _growth_file(tmp_path / "wheelset.h5", ratio, scale, 1, speeds, wavelengths)
+    assert main(["--second-wheelset", str(bogie), str(wheelset), "--json", str(tmp_path / "c.json")]) == 0
+    comparison = json.loads((tmp_path / "c.json").read_text())
+    assert comparison["axles_per_passage"] == 2 and set(comparison["rails"]) == {"1", "2"}
+    for points in comparison["rails"].values():
+        assert len(points) == 6
+        for p in points:
+            assert abs(p["difference_per_passage"]) < 1e-12
+            assert abs(p["difference_whole_interior_per_passage"]) < 1e-12
+            assert p["bogie_dB_per_mgt"] == pytest.approx(p["wheelset_dB_per_mgt"], rel=1e-9)
+    assert len(capsys.readouterr().out.splitlines()) == 2 * (1 + 6)
+    trailing_ratio = 1e-3 * (rng.standard_normal((2, 1, 3)) + 1j * rng.standard_normal((2, 1, 3)))
+    mixed = scale * ((1.0 + ratio / scale) * (1.0 + np.concatenate([ratio[:, :1], trailing_ratio], axis=1) / scale)
+                     - 1.0)
+    mixed_bogie = _growth_file(tmp_path / "mixed.h5", mixed, scale, 2, speeds, wavelengths)
+    trailing = _growth_file(tmp_path / "trailing.h5", trailing_ratio, scale, 1, speeds[1:], wavelengths)
+    assert main(["--second-wheelset", str(mixed_bogie), str(wheelset), str(trailing),
+                 "--json", str(tmp_path / "t.json")]) == 0
+    comparison = json.loads((tmp_path / "t.json").read_text())
+    for points in comparison["rails"].values():
+        assert [p["speed_kmh"] for p in points] == [pytest.approx(3.6 * speeds[1])] * 3
+        assert max(abs(p["difference_per_passage"]) for p in points) < 1e-12
+    other = _growth_file(tmp_path / "other.h5", ratio, scale, 1, 2 * speeds, wavelengths)
+    assert main(["--second-wheelset", str(bogie), str(other)]) == 2
