@@ -428,8 +428,15 @@ $(BOGIE)/bogie_tangent.png: $(BOGIE)/timoshenko.h5 $(BOGIE)/euler.h5
 $(BOGIE)/grid_check.json: $(BOGIE)/timoshenko.h5
 	$(BIN)/corrugate growth configs/bogie/tangent_motor_bogie_timoshenko.yaml $$($(BIN)/python -m paper.bogie_tangent \
 	  --fastest $<) --checks grid,length --workers 1 --no-progress --overwrite --json -o $(BOGIE)/grid_check.h5 > $@
+# what the second wheelset changes: each bogie's map against one of its wheelsets alone on the same grid
+# (configs/bogie/tangent_motor_wheelset_BEAM.yaml), point by point against two wheelsets that do not interact
+.SECONDARY: $(BOGIE)/wheelset_timoshenko.h5 $(BOGIE)/wheelset_euler.h5
+$(BOGIE)/wheelset_%.h5: configs/bogie/tangent_motor_wheelset_%.yaml $(SOURCES) | $(BIN)/corrugate $(BOGIE)
+	$(BIN)/corrugate growth $< $(BOGIE_GRID) --checks length --workers 1 --no-progress --overwrite -o $@
+$(BOGIE)/second_wheelset_%.json: $(BOGIE)/%.h5 $(BOGIE)/wheelset_%.h5
+	$(BIN)/python -m paper.bogie_tangent --second-wheelset $^ --json $@
 .PHONY: bogie-tangent-map
-bogie-tangent-map: $(BOGIE)/bogie_tangent.png $(BOGIE_GRID_CHECK) ## tangent track, driven motor bogie: Timoshenko and Euler growth maps, figure, grid check
+bogie-tangent-map: $(BOGIE)/bogie_tangent.png $(BOGIE_GRID_CHECK) $(BOGIE)/second_wheelset_timoshenko.json $(BOGIE)/second_wheelset_euler.json ## tangent track, driven motor bogie: Timoshenko and Euler growth maps, figure, grid check, the second wheelset's effect
 	cat $(BOGIE)/bogie_tangent.json
 # --- the docs' growth claims on grid ladders (issue 23 item 5, docs/growth.md): each claim of
 # paper/grid_ladder.py's CLAIMS on explicit grids of 0.8, 0.4 (and 0.2) mm along x, two analysed lengths or
