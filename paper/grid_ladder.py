@@ -54,6 +54,7 @@ CURVE, TRACTION, BRAKING = (GROWTH / f"{name}.yaml" for name in
                             ("sec4_1_track_free_wheelset", "tangent_free_wheelset_traction",
                              "tangent_free_wheelset_braking"))
 FRICTION = ROOT / "configs" / "friction"
+BOGIE = ROOT / "configs" / "bogie"
 
 #: the growth claims of the docs, each the ladder that re-checks it (RUNS: the rungs make growth-claims runs)
 CLAIMS = {
@@ -80,6 +81,14 @@ CLAIMS = {
     "friction_free_rising_60kmh_138.5mm_J50": dict(scenario=FRICTION / "sec4_1_track_free_rising.yaml",
                                                    speeds_kmh=[60.0], wavelengths_m=[0.138475],
                                                    grids=["0.8", "0.4"], lengths_m=[0.6], settings=BEFORE_ISSUE_23),
+    # docs/growth.md, Tangent track with a driven bogie: the coarse map's growing points (Euler rail), the
+    # Timoshenko rail at its pinned-pinned frequency (1072.7 Hz at 120 km/h) and that map's least levelling
+    # point; the map's wavelengths are 0.01 * 30**(i / 7)
+    **{f"bogie_{beam}_{v:g}kmh_{1e3 * w:.3g}mm": dict(scenario=BOGIE / f"tangent_motor_bogie_{beam}.yaml",
+                                                     speeds_kmh=[v], wavelengths_m=[w], grids=["0.8", "0.4", "0.2"],
+                                                     lengths_m=[0.36, 0.72], settings={})
+       for beam, v, w in (("euler", 120.0, 0.01 * 30 ** (2 / 7)), ("timoshenko", 120.0, 120.0 / 3.6 / 1072.7),
+                          ("euler", 80.0, 0.01 * 30 ** (1 / 7)), ("timoshenko", 160.0, 0.3))},
 }
 
 
