@@ -126,7 +126,11 @@ def test_cattaneo_mindlin_shift_on_81_by_81():
 def test_fine_grid_memory_is_linear():
     """Building the 81 x 81 solver and rolling two steps allocates at most 20 MB at the peak (traced by
     tracemalloc; 5.8 MB by benchmarks/fine_grid.py, and 75 MB measured once for the dense path on
-    41 x 41): the dense normal matrix alone would be 344 MB on 81 x 81 and the tangential one 1.4 GB."""
+    41 x 41): the dense normal matrix alone would be 344 MB on 81 x 81 and the tangential one 1.4 GB.
+    The FFT path's kernels are loaded first on 31 x 31: loading or compiling them in the traced call added
+    16-34 MB when the test ran alone, a cost of the process's first FFT solve, not of the grid."""
+    small = paper_grid(31)
+    _rolled(make_solver("fast", small, PAPER_MATERIAL, FRICTION), [paper_gap(small)] * 2)
     grid = paper_grid(81)
     tracemalloc.start()
     try:
