@@ -1,16 +1,15 @@
 """The CPU cost of one probe passage of the driven-bogie tangent map (configs/bogie/, docs/growth.md, Tangent
-track with a driven bogie) on explicit contact grids and on contact.grid: converged's Richardson pair.
+track with a driven bogie) on explicit contact grids.
 
     python benchmarks/bogie_passage.py [GRID ...] [--scenario YAML] [--lengths-m 0.05,0.2]
-        GRID: NX,NY,DX_MM,DY_MM (an explicit grid, e.g. 42,21,0.4,0.8) or `pair` (the scenario's converged pair)
+        GRID: NX,NY,DX_MM,DY_MM (an explicit grid, e.g. 42,21,0.4,0.8)
 
 The probe passage of a map task (studies.growth.probe_scenario: b0 = 0.5 um at 120 km/h, 26.4 mm) with the
 scenario's run-in (1 m) at two analysed lengths, after one warm-up passage on the scenario's grid. Per grid:
 the build of its Simulation and the passage at each length (CPU time of this process), and from the two
 lengths the cost per contact step per wheel and the fixed part (the track model over run-in, axle spacing
-and analysed rail, the steady starts). For `pair`: the pick (runner/pair_choice.pick_pair), then each grid
-of the pair built and run as benchmarks/converged_map_passage.py builds them (the fine one without the
-check of every step's normal contact); a passage that fails prints its failure and ends the run.
+and analysed rail, the steady starts). The scenario's contact.grid: converged pair is measured by
+benchmarks/converged_map_passage.py (SCENARIO --speed-kmh 120 --wavelength-m 0.0264262 --length-m L).
 """
 
 from __future__ import annotations
@@ -20,12 +19,9 @@ import os
 import time
 from pathlib import Path
 
-from corrugate.runner.converged_run import _dense_pair, repeated_onto_fine
-from corrugate.runner.pair_choice import explicit_scenario, pick_pair
 from corrugate.runner.simulation import Simulation
 from corrugate.scenario.loading import load_scenario, scenario_from_dict
 from corrugate.studies.growth import DEFAULT_PROBE_AMPLITUDE_M, probe_scenario, probe_width_m
-from corrugate.support.errors import PassageFailure
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "configs" / "bogie" / "tangent_motor_bogie_timoshenko.yaml"
@@ -69,51 +65,19 @@ def main() -> None:
     warm = Simulation(probe(base, lengths[0], {}))
     passage_s(warm, warm.initial_surface_depth_m)  # compilation and caches
     for spec in args.grids:
-        if spec == "pair":
-            rows: dict[str, list] = {"coarse": [], "fine": []}
-            for length in lengths:
-                scenario = probe(base, length, {"grid": "converged"})
-                t0 = time.process_time()
-                choice, basis = pick_pair(scenario)
-                print(f"pick_s={time.process_time() - t0:.1f} coarse={choice.coarse.nx}x{choice.coarse.ny} "
-                      f"({1e3 * choice.coarse.dx:g} x {1e3 * choice.coarse.dy:g} mm) fine={choice.fine.nx}x"
-                      f"{choice.fine.ny} ({1e3 * choice.fine.dx:g} x {1e3 * choice.fine.dy:g} mm) "
-                      f"slip_length_mm={1e3 * choice.slip_length_m:.3f} from the {basis.rolling}", flush=True)
-                simulations = {}
-                for name, grid in (("coarse", choice.coarse), ("fine", choice.fine)):
-                    t0 = time.process_time()
-                    simulations[name] = Simulation(explicit_scenario(scenario, grid, choice.coarse.dx),
-                                                   check_contact=name == "coarse")
-                    _dense_pair(simulations[name])
-                    print(f"  build_{name}_s={time.process_time() - t0:.1f}", flush=True)
-                surface = simulations["coarse"].initial_surface_depth_m
-                for name, start in (("coarse", surface), ("fine", repeated_onto_fine(surface))):
-                    t0 = time.process_time()
-                    try:
-                        seconds = passage_s(simulations[name], start)
-                    except PassageFailure as failure:
-                        print(f"  {name} length_m={length:g} failed after {time.process_time() - t0:.1f} s: {failure}",
-                              flush=True)
-                        return
-                    rows[name].append((simulations[name].n_steps, seconds))
-                    print(f"  {name} length_m={length:g} steps={simulations[name].n_steps} passage_s={seconds:.1f}",
-                          flush=True)
-            for name, values in rows.items():
-                split(f"pair {name}", values, len(simulations[name].setup.wheels))
-        else:
-            nx, ny, dx_mm, dy_mm = spec.split(",")
-            contact = dict(elements_x=int(nx), elements_y=int(ny), element_length_m=float(dx_mm) * 1e-3,
-                           element_width_m=float(dy_mm) * 1e-3)
-            rows = []
-            for length in lengths:
-                t0 = time.process_time()
-                simulation = Simulation(probe(base, length, contact))
-                build = time.process_time() - t0
-                seconds = passage_s(simulation, simulation.initial_surface_depth_m)
-                rows.append((simulation.n_steps, seconds))
-                print(f"  {spec} length_m={length:g} build_s={build:.1f} steps={simulation.n_steps} "
-                      f"passage_s={seconds:.1f}", flush=True)
-            split(spec, rows, len(simulation.setup.wheels))
+        nx, ny, dx_mm, dy_mm = spec.split(",")
+        contact = dict(elements_x=int(nx), elements_y=int(ny), element_length_m=float(dx_mm) * 1e-3,
+                       element_width_m=float(dy_mm) * 1e-3)
+        rows = []
+        for length in lengths:
+            t0 = time.process_time()
+            simulation = Simulation(probe(base, length, contact))
+            build = time.process_time() - t0
+            seconds = passage_s(simulation, simulation.initial_surface_depth_m)
+            rows.append((simulation.n_steps, seconds))
+            print(f"  {spec} length_m={length:g} build_s={build:.1f} steps={simulation.n_steps} "
+                  f"passage_s={seconds:.1f}", flush=True)
+        split(spec, rows, len(simulation.setup.wheels))
         print(f"load average {os.getloadavg()[0]:.2f}", flush=True)
 
 

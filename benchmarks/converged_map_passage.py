@@ -11,7 +11,8 @@ scenario and builds its solvers), the coarse and the fine passage; CPU time of t
 map's passages: per speed a reference, per point b0, b0 / 2 and, on two rails, each rail alone
 (studies.growth.passage_count). Last line:
 `pick_s= build_coarse_s= build_fine_s= coarse_s= fine_s= passage_s= map_passages= map_h_on_workers=`
-(the map's CPU hours over the workers, if every passage cost this one and the workers had a core each).
+(the map's CPU hours over the workers, if every passage cost this one and the workers had a core each); a
+passage that cannot be computed prints the parts measured, the failure and ends with exit code 3.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from corrugate.runner.pair_choice import explicit_scenario, pick_pair
 from corrugate.runner.simulation import Simulation
 from corrugate.scenario.loading import load_scenario, scenario_from_dict
 from corrugate.studies.growth import DEFAULT_CHECKS, passage_count, probe_scenario, probe_width_m
+from corrugate.support.errors import PassageFailure
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "configs" / "growth" / "sec4_1_track_free_wheelset_converged.yaml"
@@ -65,7 +67,12 @@ def main() -> None:
     surface = simulations["coarse"].initial_surface_depth_m
     for name, start in (("coarse", surface), ("fine", repeated_onto_fine(surface))):
         t0 = time.process_time()
-        simulations[name]._passage(0, start, None)
+        try:
+            simulations[name]._passage(0, start, None)
+        except PassageFailure as failure:
+            print(" ".join(f"{n}_s={v:.2f}" for n, v in parts.items())
+                  + f" {name}_failed_after_s={time.process_time() - t0:.2f}: {failure}")
+            raise SystemExit(3) from None
         parts[name] = time.process_time() - t0
     total = sum(parts.values())
     rails = len(scenario.wheels)
