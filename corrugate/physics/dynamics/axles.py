@@ -23,6 +23,7 @@ from corrugate.physics.dynamics.model import AssembledModel, assemble, static_tr
 from corrugate.physics.dynamics.parameters import VehicleTrackParameters
 from corrugate.physics.dynamics.passage import check_history_inputs
 from corrugate.physics.dynamics.rail_beam import PAPER_RAIL, RailBeam
+from corrugate.physics.dynamics.residual import residual_static_deflection
 from corrugate.physics.dynamics.zhai import integrate_zhai
 from corrugate.physics.errors import ModelInputError
 
@@ -45,15 +46,18 @@ def axles_static_state(model: AssembledModel, positions_m, surface_depth_m) -> n
     positions = np.asarray(positions_m, dtype=float)
     depths = np.asarray(surface_depth_m, dtype=float)
     na = positions.size
-    track = static_track_deflection(model, float(positions[0]), p.static_wheel_load_N)
-    for x in positions[1:]:
-        track = track + static_track_deflection(model, float(x), p.static_wheel_load_N)
+    if model.beam.residual_flexibility:
+        track, deflection = residual_static_deflection(model, positions, np.full(na, p.static_wheel_load_N))
+    else:
+        track = static_track_deflection(model, float(positions[0]), p.static_wheel_load_N)
+        for x in positions[1:]:
+            track = track + static_track_deflection(model, float(x), p.static_wheel_load_N)
+        shapes, rail = model.rail.shapes(positions), track[: model.rail.count]
+        deflection = [shapes[a] @ rail for a in range(na)]
     u = np.zeros(2 * na + track.size)
     u[2 * na:] = track
-    rail = track[: model.rail.count]
-    shapes = model.rail.shapes(positions)  # (A, NM)
     for a in range(na):
-        u[2 * a + 1] = shapes[a] @ rail + p.static_compression_m + depths[a]
+        u[2 * a + 1] = deflection[a] + p.static_compression_m + depths[a]
         u[2 * a] = u[2 * a + 1] + model.force[0] / p.suspension_stiffness_N_per_m
     return u
 

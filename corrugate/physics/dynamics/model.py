@@ -42,6 +42,7 @@ import scipy.linalg
 
 from corrugate.physics.dynamics.parameters import VehicleTrackParameters
 from corrugate.physics.dynamics.rail_beam import PAPER_RAIL, RailBeam, RailModes, rail_modes
+from corrugate.physics.dynamics.residual import residual_static_deflection
 
 
 def mode_shapes(params: VehicleTrackParameters, positions_m, beam: RailBeam = PAPER_RAIL) -> np.ndarray:
@@ -157,7 +158,10 @@ def static_track_deflection(model: AssembledModel, position_m: float, load_N: fl
     """Track displacements (q, Z_s, Z_b) under a static vertical load on the rail at x.
 
     Solved with the Cholesky factor of the (symmetric, positive definite) track stiffness, which is
-    computed once per parameter set and rail beam."""
+    computed once per parameter set and rail beam; a rail with the residual flexibility by
+    residual.residual_static_deflection."""
+    if model.beam.residual_flexibility:
+        return residual_static_deflection(model, [position_m], [load_N])[0]
     load = np.zeros(model.dof_count - 2)
     load[: model.rail.count] = load_N * model.rail.shapes([position_m])[0]
     return scipy.linalg.cho_solve(_track_stiffness_factor(model.params, model.beam), load)
@@ -171,8 +175,12 @@ def static_state(model: AssembledModel, position_m: float, surface_depth_m: floa
     """
     p = model.params
     u = np.zeros(model.dof_count)
-    u[model.track_slice] = static_track_deflection(model, position_m, p.static_wheel_load_N)
-    rail_deflection = model.rail.shapes([position_m])[0] @ u[model.rail_slice]
+    if model.beam.residual_flexibility:
+        u[model.track_slice], deflection = residual_static_deflection(model, [position_m], [p.static_wheel_load_N])
+        rail_deflection = float(deflection[0])
+    else:
+        u[model.track_slice] = static_track_deflection(model, position_m, p.static_wheel_load_N)
+        rail_deflection = model.rail.shapes([position_m])[0] @ u[model.rail_slice]
     u[1] = rail_deflection + p.static_compression_m + surface_depth_m
     u[0] = u[1] + model.force[0] / p.suspension_stiffness_N_per_m
     return u

@@ -81,7 +81,9 @@ class RailBeam:
     kind: "euler" (the paper's) or "timoshenko". highest_mode_Hz: keep every mode at or below this
     frequency; None keeps the parameter set's rail_mode_count Euler modes (the paper's 100 on 60 m) and
     is allowed for the Euler rail only. The section (area, second moment, shear coefficient, shear
-    modulus) is used by the Timoshenko rail only; the defaults are CHN60 (`CHN60`).
+    modulus) is used by the Timoshenko rail only; the defaults are CHN60 (`CHN60`). residual_flexibility:
+    the rail deflects at its load points and pads by the static flexibility of the modes it does not keep
+    besides its modal sum (corrugate.physics.dynamics.residual); off (the paper's) by default.
     """
 
     kind: str = "euler"
@@ -90,12 +92,14 @@ class RailBeam:
     second_moment_m4: float = CHN60.second_moment_m4
     shear_coefficient: float = CHN60.shear_coefficient
     shear_modulus_Pa: float = CHN60.shear_modulus_Pa
+    residual_flexibility: bool = False
 
     @classmethod
-    def of_section(cls, section: RailSection, kind: str, highest_mode_Hz: float | None) -> RailBeam:
+    def of_section(cls, section: RailSection, kind: str, highest_mode_Hz: float | None,
+                   residual_flexibility: bool = False) -> RailBeam:
         """The beam of a rail section (its EI and m_r go into the parameter set: `section_parameters`)."""
         return cls(kind, highest_mode_Hz, section.area_m2, section.second_moment_m4, section.shear_coefficient,
-                   section.shear_modulus_Pa)
+                   section.shear_modulus_Pa, residual_flexibility)
 
     def __post_init__(self):
         if self.kind not in BEAM_KINDS:

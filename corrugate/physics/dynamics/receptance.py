@@ -29,6 +29,7 @@ from scipy.optimize import minimize_scalar
 from corrugate.physics.dynamics.frequency import state_matrix
 from corrugate.physics.dynamics.model import assemble, contact_stiffness_N_per_m
 from corrugate.physics.dynamics.parameters import VehicleTrackParameters
+from corrugate.physics.dynamics.residual import residual_flexibility_m_per_N
 from corrugate.physics.dynamics.rail_beam import (
     PAPER_RAIL,
     RailBeam,
@@ -86,6 +87,7 @@ class ModalSum:
 
     weights: np.ndarray      # (P, 2n)
     eigenvalues: np.ndarray  # (2n,)
+    constant: np.ndarray | None = None  # (P,) a frequency-independent part (the residual flexibility's), or None
 
     def __call__(self, frequencies_Hz) -> np.ndarray:
         omega = 2.0 * np.pi * np.atleast_1d(np.asarray(frequencies_Hz, dtype=float))
@@ -93,12 +95,17 @@ class ModalSum:
         for start in range(0, omega.size, CHUNK):
             w = omega[start:start + CHUNK]
             out[:, start:start + CHUNK] = self.weights @ (1.0 / (1j * w[None, :] - self.eigenvalues[:, None]))
+        if self.constant is not None:
+            out += self.constant[:, None]
         return out
 
 
 def modal_sum(params: VehicleTrackParameters, positions_m, beam: RailBeam = PAPER_RAIL) -> ModalSum:
     """The point receptances of the track alone (a force on the rail at each position, the deflection
-    there) as a sum over the modes of one eigen-decomposition."""
+    there) as a sum over the modes of one eigen-decomposition; a beam with residual_flexibility adds the
+    truncated modes' static flexibility at the load point and at every pad (residual_modal_sum)."""
+    if beam.residual_flexibility:
+        return residual_modal_sum(params, positions_m, beam)
     model = assemble(params, beam)
     track = model.track_slice
     mass, damping, stiffness = model.mass[track], model.damping[track, track], model.stiffness[track, track]
@@ -108,6 +115,61 @@ def modal_sum(params: VehicleTrackParameters, positions_m, beam: RailBeam = PAPE
     eigenvalues, vectors = scipy.linalg.eig(state_matrix(mass, damping, stiffness))
     right = np.linalg.solve(vectors, np.concatenate([np.zeros_like(y), y / mass], axis=1).T)  # (2n, P)
     return ModalSum((y @ vectors[:n]) * right.T, eigenvalues)
+
+
+def residual_modal_sum(params: VehicleTrackParameters, positions_m, beam: RailBeam = PAPER_RAIL) -> ModalSum:
+    """The point receptances of the track whose rail has, besides its kept modes, the residual flexibility R of
+    the truncated ones (residual.residual_flexibility_m_per_N) at the load point P and at every sleeper S.
+
+    The rail under the pad forces p (on the rail, upward) and the load F at P deflects at the pads by
+    z_S = Y_S q + R_SP F - R_SS p and at P by z_P = Y_P q + R_PP F - R_PS p. With the pads' modal compression
+    B u = Y_S q - Z_s and their own compression d = z_S - Z_s, the pad forces are p = G (B u - d + R_SP F),
+    G = R_SS^-1 (the truncated modes as a spring between the modal rail and the pad tops), and the pad law
+    p = kp d + cp d' makes d a first-order state: d' = (p - kp d) / cp. Without pad damping d is static,
+    p = (R_SS + 1 / kp)^-1 (B u + R_SP F). The state (u, u', d) gives one eigen-decomposition for every
+    position; the load point enters the input and output only, with the constant R_PP - R_PS G R_SP."""
+    model = assemble(params, beam)
+    track = model.track_slice
+    mass, damping, stiffness = model.mass[track], model.damping[track, track], model.stiffness[track, track]
+    p = params
+    n, nm, ns = mass.size, model.rail.count, p.sleeper_count
+    kp, cp = p.pad_stiffness_N_per_m, p.pad_damping_N_s_per_m
+    pads = np.zeros((ns, n))
+    pads[:, :nm] = model.rail.shapes(p.sleeper_positions_m)
+    pads[:, nm:nm + ns] = -np.eye(ns)
+    stiffness = stiffness - kp * pads.T @ pads  # the pads leave the matrices; they return in series with R
+    damping = damping - cp * pads.T @ pads
+    positions = np.atleast_1d(np.asarray(positions_m, dtype=float))
+    r_ss = residual_flexibility_m_per_N(p, beam, p.sleeper_positions_m)
+    r_ps = residual_flexibility_m_per_N(p, beam, positions, p.sleeper_positions_m)  # (P, N)
+    r_pp = np.array([residual_flexibility_m_per_N(p, beam, [x])[0, 0] for x in positions])
+    y = np.zeros((positions.size, n))
+    y[:, :nm] = model.rail.shapes(positions)
+    if cp > 0:
+        g = np.linalg.inv(r_ss)
+        g = 0.5 * (g + g.T)
+        gb = g @ pads                                        # p = gb u - g d + g R_SP F
+        state = np.zeros((2 * n + ns, 2 * n + ns))
+        state[:2 * n, :2 * n] = state_matrix(mass, damping, stiffness + pads.T @ gb)
+        state[n:2 * n, 2 * n:] = gb.T / mass[:, None]
+        state[2 * n:, :n] = gb / cp
+        state[2 * n:, 2 * n:] = -(g + kp * np.eye(ns)) / cp
+        g_rsp = g @ r_ps.T                                   # (N, P)
+        inputs = np.concatenate([np.zeros((n, positions.size)), (y.T - pads.T @ g_rsp) / mass[:, None],
+                                 g_rsp / cp])
+        outputs = np.concatenate([y - r_ps @ gb, np.zeros((positions.size, n)), r_ps @ g], axis=1)
+        constant = r_pp - np.sum(r_ps * g_rsp.T, axis=1)
+    else:
+        series = np.linalg.inv(r_ss + np.eye(ns) / kp)      # p = series (B u + R_SP F)
+        series = 0.5 * (series + series.T)
+        state = state_matrix(mass, damping, stiffness + pads.T @ series @ pads)
+        s_rsp = series @ r_ps.T
+        inputs = np.concatenate([np.zeros((n, positions.size)), (y.T - pads.T @ s_rsp) / mass[:, None]])
+        outputs = np.concatenate([y - r_ps @ series @ pads, np.zeros((positions.size, n))], axis=1)
+        constant = r_pp - np.sum(r_ps * s_rsp.T, axis=1)
+    eigenvalues, vectors = scipy.linalg.eig(state)
+    right = np.linalg.solve(vectors, inputs)                 # (states, P)
+    return ModalSum((outputs @ vectors) * right.T, eigenvalues, constant)
 
 
 def transfer_receptances(params: VehicleTrackParameters, frequencies_Hz, positions_m,

@@ -32,6 +32,7 @@ from corrugate.physics.errors import ModelInputError
 from corrugate.physics.dynamics.model import AssembledModel, assemble, contact_stiffness_N_per_m
 from corrugate.physics.dynamics.parameters import VehicleTrackParameters
 from corrugate.physics.dynamics.rail_beam import RailBeam
+from corrugate.physics.dynamics.residual import residual_flexibility_m_per_N
 
 PSI = 0.5
 PHI = 0.5
@@ -110,10 +111,14 @@ def substep_count(model: AssembledModel, time_step_s: float) -> int:
 
 
 @numba.njit(cache=True)
-def _acceleration(u, v, x, r, omega2, ys, k0, number, amp, s, yp, loads, out):  # pragma: no cover - compiled
+def _acceleration(u, v, x, r, omega2, ys, k0, number, amp, s, yp, loads, out, res, weight, ysw, xs, memory,
+                  work):  # pragma: no cover - compiled
     """Fill `out` with A = M^-1 (F - forces) at state (u, v) and `loads` with the contact load P of each
     axle a at contact point x[a] over depth r[a] (one axle: the model's Zc, Zw; several: Zc_a, Zw_a of each
-    in turn, then the rail, sleepers and ballast they share). The rail's modes: Y_j(x) = amp_j sin(n_j k0 x)."""
+    in turn, then the rail, sleepers and ballast they share). The rail's modes: Y_j(x) = amp_j sin(n_j k0 x).
+    With the residual flexibility (res[0] > 0; res, weight, ysw, xs, memory: `_residual_loads`) the loads and
+    pad forces see the truncated modes' static flexibility; work holds the pad forces and the rail's modal
+    deflections at the contacts."""
     (mc, mw, kc, cc, fc, fw, ch, kp, cp, ms, kb, cb, mb, kw, cw, kf, cf) = (
         s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7], s[8], s[9], s[10], s[11], s[12], s[13],
         s[14], s[15], s[16],
@@ -128,23 +133,35 @@ def _acceleration(u, v, x, r, omega2, ys, k0, number, amp, s, yp, loads, out):  
     uq, vq, aq = u[q0:s0], v[q0:s0], out[q0:s0]
     us, vs, a_s = u[s0:b0], v[s0:b0], out[s0:b0]
     ub, vb, ab = u[b0:], v[b0:], out[b0:]
+    pads, zr = work[:ns], work[ns:ns + na]
     for a in range(na):
-        c0 = 2 * a
-        w0 = c0 + 1
-        # contact (Eq. 17)
-        zr = 0.0
+        total = 0.0
         ya = yp[a]
         xa = x[a]
         for n in range(nm):
             ya[n] = amp[n] * np.sin(number[n] * k0 * xa)
-            zr += ya[n] * uq[n]
-        compression = u[w0] - zr - r[a]
-        load = ch * compression**1.5 if compression > 0.0 else 0.0
-        loads[a] = load
+            total += ya[n] * uq[n]
+        zr[a] = total
+    for i in range(ns):
+        zri = 0.0
+        vri = 0.0
+        for n in range(nm):
+            zri += ys[i, n] * uq[n]
+            vri += ys[i, n] * vq[n]
+        pads[i] = kp * (zri - us[i]) + cp * (vri - vs[i])
+    if res[0] > 0.0:
+        _residual_loads(u, x, r, ch, omega2, yp, ys, zr, pads, loads, res, weight, ysw, xs, memory)
+    else:
+        for a in range(na):
+            compression = u[2 * a + 1] - zr[a] - r[a]  # contact (Eq. 17)
+            loads[a] = ch * compression**1.5 if compression > 0.0 else 0.0
+    for a in range(na):
+        c0 = 2 * a
+        w0 = c0 + 1
         # car body and wheel (Eqs. 11-12)
         suspension = kc * (u[c0] - u[w0]) + cc * (v[c0] - v[w0])
         out[c0] = (fc - suspension) / mc
-        out[w0] = (fw + suspension - load) / mw
+        out[w0] = (fw + suspension - loads[a]) / mw
     # rail modes (Eq. 13): modal stiffness and the contact loads
     y0, load0 = yp[0], loads[0]
     for n in range(nm):
@@ -154,12 +171,7 @@ def _acceleration(u, v, x, r, omega2, ys, k0, number, amp, s, yp, loads, out):  
         for n in range(nm):
             aq[n] += ya[n] * load_a
     for i in range(ns):
-        zri = 0.0
-        vri = 0.0
-        for n in range(nm):
-            zri += ys[i, n] * uq[n]
-            vri += ys[i, n] * vq[n]
-        pad = kp * (zri - us[i]) + cp * (vri - vs[i])
+        pad = pads[i]
         for n in range(nm):
             aq[n] -= ys[i, n] * pad
         ballast = kb * (us[i] - ub[i]) + cb * (vs[i] - vb[i])
@@ -171,6 +183,82 @@ def _acceleration(u, v, x, r, omega2, ys, k0, number, amp, s, yp, loads, out):  
         right_v = vb[i + 1] if i < ns - 1 else 0.0
         shear = kw * (2.0 * ub[i] - left_u - right_u) + cw * (2.0 * vb[i] - left_v - right_v)
         ab[i] = (ballast - kf * ub[i] - cf * vb[i] - shear) / mb
+
+
+@numba.njit(cache=True)
+def _green(x, y, length, ei, shear_flexibility):  # pragma: no cover - compiled
+    """G(x, y) of the simply supported rail (corrugate.physics.dynamics.residual.static_green_m_per_N)."""
+    a = min(x, y)
+    b = length - max(x, y)
+    return b * (length**2 - b**2 - a**2) * a / (6.0 * ei * length) + shear_flexibility * a * b / length
+
+
+@numba.njit(cache=True)
+def _residual_loads(u, x, r, ch, omega2, yp, ys, zr, pads, loads, res, weight, ysw, xs, memory):  # pragma: no cover
+    """The contact loads and pad forces with the truncated modes' static flexibility R (residual.py).
+
+    The pads' tops lie e = R_SP P - R_SS p below the modal rail, the contacts z = Y q + R_PP P - R_PS p. The
+    pad law p = kp (z_S - Z_s) + cp (z_S - Z_s)' with e' by the backward difference over the sub-step h,
+    (e - e_prev) / h, gives p = W (p_m - gamma e_prev) + beta W R_SP P, beta = kp + cp / h, gamma = cp / h,
+    W = (I + beta R_SS)^-1 (`weight`), p_m the pads' forces of the modal rail (in `pads` on entry); so the
+    contacts are z = z0 + C P with C = R_PP - beta R_PS W R_SP, and each load solves Hertz's law
+    P = C_H (Zw - z - r)^1.5 by Newton on the compression (from above: convex, monotone), the axles in turn
+    until their loads settle. On return `pads` holds p and `memory` e. res = (on, beta, gamma, l, EI, 1 / kGA)."""
+    beta, gamma, length, ei, flex = res[1], res[2], res[3], res[4], res[5]
+    na, nm = yp.shape
+    ns = ys.shape[0]
+    r_ps = np.empty((na, ns))
+    for a in range(na):
+        for i in range(ns):
+            kept = 0.0
+            for n in range(nm):
+                kept += yp[a, n] * ysw[i, n]
+            r_ps[a, i] = _green(x[a], xs[i], length, ei, flex) - kept
+    rhs = np.empty(ns)
+    for i in range(ns):
+        rhs[i] = pads[i] - gamma * memory[i]
+    base = weight @ rhs                      # p without the contact loads
+    wr = np.empty((na, ns))                  # (beta W R_SP)^T
+    for a in range(na):
+        wr[a] = beta * (weight @ r_ps[a])
+    compliance = np.empty((na, na))
+    for a in range(na):
+        for b in range(na):
+            kept = 0.0
+            for n in range(nm):
+                kept += yp[a, n] * yp[b, n] / omega2[n]
+            compliance[a, b] = _green(x[a], x[b], length, ei, flex) - kept - r_ps[a] @ wr[b]
+    free = np.empty(na)                      # Zw - z0 - r
+    for a in range(na):
+        free[a] = u[2 * a + 1] - (zr[a] - r_ps[a] @ base) - r[a]
+    for sweep in range(50):
+        change = 0.0
+        for a in range(na):
+            target = free[a]
+            for b in range(na):
+                if b != a:
+                    target -= compliance[a, b] * loads[b]
+            load = 0.0
+            if target > 0.0:
+                c = compliance[a, a] * ch
+                s = target
+                for _ in range(60):
+                    root = np.sqrt(s)
+                    step = (s + c * s * root - target) / (1.0 + 1.5 * c * root)
+                    s -= step
+                    if abs(step) <= 1e-15 * target:
+                        break
+                load = ch * s**1.5
+            change = max(change, abs(load - loads[a]))
+            loads[a] = load
+        if na == 1 or change <= 1e-9 * (1.0 + loads.max()):
+            break
+    for i in range(ns):
+        total = base[i]
+        for a in range(na):
+            total += wr[a, i] * loads[a]
+        memory[i] = (total - pads[i] + gamma * memory[i]) / beta
+        pads[i] = total
 
 
 @numba.njit(cache=True)
@@ -186,8 +274,10 @@ def _slope_rate(v, x, q0, nm, k0, number, rotation, scale):  # pragma: no cover 
 
 @numba.njit(cache=True)
 def _integrate(u0, v0, dt, substeps, positions, depths, omega2, ys, k0, number, amp, rotation, scale, s,
-               slope):  # pragma: no cover
-    """positions, depths: (axles, steps); returns the loads and (slope) the slope rates, (axles, steps)."""
+               slope, res0, weight0, res, weight, ysw, xs):  # pragma: no cover
+    """positions, depths: (axles, steps); returns the loads and (slope) the slope rates, (axles, steps).
+    res, weight, ysw, xs: the residual flexibility of the sub-steps (`_residual_loads`; res[0] = 0: none),
+    res0, weight0 those of the static pads (cp / h = 0) that set the pads' residual deflection at the start."""
     na, n_steps = positions.shape
     ndof = u0.shape[0]
     nm = omega2.shape[0]
@@ -203,10 +293,13 @@ def _integrate(u0, v0, dt, substeps, positions, depths, omega2, ys, k0, number, 
     r = np.empty(na)
     load = np.empty(na)
     h = dt / substeps
+    memory = np.zeros(ys.shape[0])
+    work = np.empty(ys.shape[0] + na)
     for i in range(na):
         x[i] = positions[i, 0]
         r[i] = depths[i, 0]
-    _acceleration(u, v, x, r, omega2, ys, k0, number, amp, s, yp, load, a)
+        load[i] = 0.0
+    _acceleration(u, v, x, r, omega2, ys, k0, number, amp, s, yp, load, a, res0, weight0, ysw, xs, memory, work)
     for i in range(na):
         loads[i, 0] = load[i]
         if slope:
@@ -225,12 +318,34 @@ def _integrate(u0, v0, dt, substeps, positions, depths, omega2, ys, k0, number, 
                 u[d] += v[d] * h + ((0.5 + psi) * a[d] - psi * a_prev[d]) * h * h
                 v[d] += ((1.0 + phi) * a[d] - phi * a_prev[d]) * h
                 a_prev[d] = a[d]
-            _acceleration(u, v, x, r, omega2, ys, k0, number, amp, s, yp, load, a)
+            _acceleration(u, v, x, r, omega2, ys, k0, number, amp, s, yp, load, a, res, weight, ysw, xs, memory,
+                          work)
         for i in range(na):
             loads[i, k + 1] = load[i]
             if slope:
                 slope_rates[i, k + 1] = _slope_rate(v, positions[i, k + 1], q0, nm, k0, number, rotation, scale)
     return loads, slope_rates
+
+
+def _residual_arrays(model: AssembledModel, substep_s: float) -> tuple:
+    """The kernel's residual-flexibility inputs (`_residual_loads`): (res0, weight0, res, weight, ysw, xs) for
+    the static pads and for the sub-step h; empty (res[0] = 0) for a rail without it."""
+    if not model.beam.residual_flexibility:
+        empty = np.zeros((0, 0))
+        return np.zeros(1), empty, np.zeros(1), empty, empty, np.zeros(0)
+    p, beam, rail = model.params, model.beam, model.rail
+    xs = p.sleeper_positions_m
+    r_ss = residual_flexibility_m_per_N(p, beam, xs)
+    kp, cp = p.pad_stiffness_N_per_m, p.pad_damping_N_s_per_m
+    flex = (1.0 / (beam.shear_coefficient * beam.shear_modulus_Pa * beam.area_m2) if beam.kind == "timoshenko"
+            else 0.0)
+    out = []
+    for gamma in (0.0, cp / substep_s):
+        beta = kp + gamma
+        out += [np.array([1.0, beta, gamma, p.rail_length_m, p.rail_bending_stiffness_N_m2, flex]),
+                np.ascontiguousarray(np.linalg.inv(np.eye(xs.size) + beta * r_ss))]
+    ysw = np.ascontiguousarray(rail.shapes(xs) / rail.omega_rad_per_s**2)
+    return (*out, ysw, np.ascontiguousarray(xs, dtype=float))
 
 
 def integrate_zhai(
@@ -267,6 +382,7 @@ def integrate_zhai(
         rotation, scale = rail.rotation, np.ones(2)
     if substeps is None:
         substeps = substep_count(model, time_step_s)
+    residual = _residual_arrays(model, time_step_s / substeps)
     scalars = np.array(
         [
             p.car_body_mass_kg, p.wheel_mass_kg, p.suspension_stiffness_N_per_m,
@@ -294,6 +410,7 @@ def integrate_zhai(
         scale,
         scalars,
         bool(slope_rate),
+        *residual,
     )
     if not several:
         loads, slope_rates = loads[0], slope_rates[0]

@@ -1,0 +1,76 @@
+"""The residual (static) flexibility of the rail's truncated modes (static correction, mode acceleration).
+
+The modal rail keeps the modes up to its highest frequency (rail_beam). A point load F at y deflects the
+rail at x by sum over ALL modes w_n(x) w_n(y) / (omega_n^2 - omega^2) F; the truncated modes lie far above
+the band, so their part is nearly static:
+
+    R(x, y) = sum over the modes not kept of w_n(x) w_n(y) / omega_n^2   (unit modal mass)
+            = G(x, y) - sum over the kept modes of w_j(x) w_j(y) / omega_j^2,
+
+with G the static Green's function of the simply supported rail, the sum over all modes (per n, the 2 x 2
+problem's [K_n^-1]_ww = 1 / (EI k^4) + 1 / (kGA k^2), k = n pi / l; Euler: the first term only):
+
+    G(x, y) = b (l^2 - b^2 - a^2) a / (6 EI l) + a b / (kGA l),   a = min(x, y), b = l - max(x, y)
+
+(the Euler beam's point-load deflection, Roark's Table 8.1 case 1e, and the taut string's under tension
+kGA). So R is in closed form up to round-off (G is 1e-3 m/N on a 60 m rail, R 1e-10: about 1e-9 of R).
+The rail's deflection at a load point x_i is then its modal sum plus sum_j R(x_i, x_j) F_j over the loads
+F_j on the rail (the contact loads and, with the pads, the pad forces).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from corrugate.physics.dynamics.rail_beam import RailBeam, rail_modes
+
+
+def static_green_m_per_N(params, beam: RailBeam, x_m, y_m) -> np.ndarray:
+    """G(x, y) [m/N] of the simply supported rail (module docstring): array (len(x), len(y))."""
+    l, ei = params.rail_length_m, params.rail_bending_stiffness_N_m2
+    x = np.atleast_1d(np.asarray(x_m, dtype=float))[:, None]
+    y = np.atleast_1d(np.asarray(y_m, dtype=float))[None, :]
+    a, b = np.minimum(x, y), l - np.maximum(x, y)
+    green = b * (l**2 - b**2 - a**2) * a / (6.0 * ei * l)
+    if beam.kind == "timoshenko":
+        green = green + a * b / (beam.shear_coefficient * beam.shear_modulus_Pa * beam.area_m2 * l)
+    return green
+
+
+def residual_flexibility_m_per_N(params, beam: RailBeam, x_m, y_m=None) -> np.ndarray:
+    """R(x, y) [m/N] of the modes the rail does not keep (module docstring): array (len(x), len(y)); y = x
+    when not given (then symmetric positive definite for distinct points)."""
+    x = np.atleast_1d(np.asarray(x_m, dtype=float))
+    y = x if y_m is None else np.atleast_1d(np.asarray(y_m, dtype=float))
+    modes = rail_modes(params, beam)
+    kept = (modes.shapes(x) / modes.omega_rad_per_s**2) @ modes.shapes(y).T
+    return static_green_m_per_N(params, beam, x, y) - kept
+
+
+def residual_static_deflection(model, positions_m, loads_N) -> tuple[np.ndarray, np.ndarray]:
+    """The track's static state (q, Z_s, Z_b) under loads P_a on the rail at x_a and the rail's deflection
+    at each x_a, for a rail with the residual flexibility (model: an assembled model of
+    corrugate.physics.dynamics.model). At rest each pad is its spring kp in series with the truncated
+    modes: p = S (B u + R_SP P), S = (R_SS + I / kp)^-1, B u = Y_S q - Z_s the pads' modal compression, so
+    (K0 + B^T S B) u = Y_P^T P - B^T S R_SP P (K0: the track without its pads) and z_P = Y_P q + R_PP P - R_PS p."""
+    p, beam, rail = model.params, model.beam, model.rail
+    positions = np.atleast_1d(np.asarray(positions_m, dtype=float))
+    loads = np.atleast_1d(np.asarray(loads_N, dtype=float))
+    track = model.track_slice
+    stiffness = model.stiffness[track, track]
+    n, nm, ns = stiffness.shape[0], rail.count, p.sleeper_count
+    pads = np.zeros((ns, n))
+    pads[:, :nm] = rail.shapes(p.sleeper_positions_m)
+    pads[:, nm:nm + ns] = -np.eye(ns)
+    r_ss = residual_flexibility_m_per_N(p, beam, p.sleeper_positions_m)
+    r_ps = residual_flexibility_m_per_N(p, beam, positions, p.sleeper_positions_m)
+    series = np.linalg.inv(r_ss + np.eye(ns) / p.pad_stiffness_N_per_m)
+    series = 0.5 * (series + series.T)
+    y = np.zeros((positions.size, n))
+    y[:, :nm] = rail.shapes(positions)
+    effective = stiffness + pads.T @ (series - p.pad_stiffness_N_per_m * np.eye(ns)) @ pads
+    force = y.T @ loads - pads.T @ (series @ (r_ps.T @ loads))
+    u = np.linalg.solve(effective, force)
+    pad_forces = series @ (pads @ u + r_ps.T @ loads)
+    deflection = y @ u + residual_flexibility_m_per_N(p, beam, positions) @ loads - r_ps @ pad_forces
+    return u, deflection
