@@ -199,10 +199,11 @@ site: $(STAMP) ## the README's site example: a short Sec. 4.2 run's band levels 
 # the README's two-rail example (configs/both_rails.yaml): run, info, the depth of each rail
 # the paper's track (jin2005) with three rails: Euler with the paper's 100 modes, Euler to 5 kHz, Timoshenko
 # (CHN60) to 5 kHz (configs/receptance/; docs/dynamics.md, Receptance); a few seconds each
-receptance: $(STAMP) ## the paper track's receptance peaks for the Euler rail (100 modes), Euler and Timoshenko to 5 kHz
+receptance: $(STAMP) ## the paper track's receptance peaks for the Euler rail (100 modes), Euler and Timoshenko to 5 kHz, the latter also with its residual flexibility
 	$(BIN)/corrugate receptance configs/receptance/paper_euler.yaml
 	$(BIN)/corrugate receptance configs/receptance/paper_euler_5k.yaml
 	$(BIN)/corrugate receptance configs/receptance/paper_timoshenko_5k.yaml
+	$(BIN)/corrugate receptance configs/receptance/paper_timoshenko_5k_residual.yaml
 
 both-rails: $(STAMP) ## the README's two-rail example: run, info, each rail's depth
 	mkdir -p runs

@@ -544,7 +544,7 @@ def receptance(
         params = wheel_parameters(model, wheel or model.wheels[0])
         typer.echo(f"{scenario}: track receptance {data['frequency_Hz'][0]:g}-{data['frequency_Hz'][-1]:g} Hz, "
                    f"{beam.kind} rail, {rail_modes(params, beam).count} modes to {highest_mode_Hz(params, beam):.1f} "
-                   f"Hz; mid-span at {data['midspan_position_m']:g} m, sleeper at {data['sleeper_position_m']:g} m")
+                   f"Hz{' and their residual flexibility' if beam.residual_flexibility else ''}; mid-span at {data['midspan_position_m']:g} m, sleeper at {data['sleeper_position_m']:g} m")
         for p in data["peaks"]:
             estimate = "" if p["estimate_Hz"] is None else f" (estimate {p['estimate_Hz']:.1f} Hz)"
             typer.echo(f"{p['position']:<8} {p['name']:<14} {p['frequency_Hz']:8.1f} Hz  "

@@ -102,7 +102,9 @@ def format_rail_beam(summary: dict) -> list[str]:
         return []
     section = "" if b["beam"] == "euler" else (f" (A {1e4 * b['area_m2']:.4g} cm^2, I {1e8 * b['second_moment_m4']:.4g} "
                                                f"cm^4, kappa {b['shear_coefficient']:g}, G {b['shear_modulus_Pa']:.4g} Pa)")
-    return [f"rail: {b['beam'].capitalize()} beam{section}, {b['modes']} modes to {b['highest_mode_Hz']:.1f} Hz"]
+    residual = ", with the truncated modes' residual flexibility" if b.get("residual_flexibility") else ""
+    return [f"rail: {b['beam'].capitalize()} beam{section}, {b['modes']} modes to {b['highest_mode_Hz']:.1f} Hz"
+            f"{residual}"]
 
 
 def format_wheel(summary: dict) -> list[str]:

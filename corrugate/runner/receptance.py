@@ -31,7 +31,8 @@ def scenario_receptance(scenario, wheel: Optional[int] = None) -> TrackReceptanc
     except ModelInputError as error:
         raise InputError(field, error.problem) from None
     n = modes + 2 * params.sleeper_count
-    # the state matrix (2n)^2 real, its complex eigenvectors and their solve: about 3 x 16 x (2n)^2 bytes
-    require_memory(field, 3 * 16.0 * (2 * n) ** 2, f"the receptance's eigenproblem of {2 * n} states "
-                                                    f"({modes} rail modes, {params.sleeper_count} sleepers)")
+    states = 2 * n + (params.sleeper_count if beam.residual_flexibility else 0)  # + the pads' residual states
+    # the state matrix states^2 real, its complex eigenvectors and their solve: about 3 x 16 x states^2 bytes
+    require_memory(field, 3 * 16.0 * states ** 2, f"the receptance's eigenproblem of {states} states "
+                                                  f"({modes} rail modes, {params.sleeper_count} sleepers)")
     return track_receptance(params, beam)

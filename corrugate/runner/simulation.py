@@ -234,7 +234,8 @@ def rail_beam_attributes(setup: PassageSetup) -> dict:
             "highest_mode_Hz": highest_mode_Hz(setup.dynamics_params, beam),
             **({} if beam.kind == "euler" else {"area_m2": beam.area_m2, "second_moment_m4": beam.second_moment_m4,
                                                 "shear_coefficient": beam.shear_coefficient,
-                                                "shear_modulus_Pa": beam.shear_modulus_Pa})}
+                                                "shear_modulus_Pa": beam.shear_modulus_Pa}),
+            **({"residual_flexibility": True} if beam.residual_flexibility else {})}
 
 
 def _wheelset_setup(scenario, setups: tuple, motion) -> WheelsetSetup:

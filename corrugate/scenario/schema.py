@@ -63,7 +63,7 @@ DEFAULT_TIMOSHENKO_HIGHEST_MODE_HZ = 5000.0
 #: The keys of `rail` that replace a section's value, used by the Timoshenko rail only.
 RAIL_SECTION_VALUE_KEYS = ("area_m2", "second_moment_m4", "shear_coefficient", "shear_modulus_Pa")
 #: The keys of `rail` that choose the track model's rail (at their defaults left out of the canonical text).
-RAIL_BEAM_KEYS = ("beam", "highest_mode_Hz", "section") + RAIL_SECTION_VALUE_KEYS
+RAIL_BEAM_KEYS = ("beam", "highest_mode_Hz", "section") + RAIL_SECTION_VALUE_KEYS + ("residual_flexibility",)
 #: The keys of `wheelset` that only a free wheelset uses.
 FREE_WHEELSET_KEYS = ("wheel_polar_inertia_kg_m2", "axle_torsional_stiffness_N_m_per_rad",
                       "axle_torsional_damping_N_m_s_per_rad", "drive_torque_N_m", "creepage_terms",
@@ -194,6 +194,11 @@ class Rail(_Model):
         default=None, description="the Timoshenko rail's shear coefficient kappa (default the section's, 0.4)")
     shear_modulus_Pa: Optional[ShearModulusPa] = Field(
         default=None, description="the Timoshenko rail's shear modulus G (default the section's)")
+    residual_flexibility: bool = Field(
+        default=False, description="true: the rail deflects at the contact and at every pad by the static "
+        "flexibility of the modes above highest_mode_Hz besides its modal sum (static correction; the track "
+        "receptance and the passages alike; docs/dynamics.md, The truncated modes' residual flexibility). "
+        "Default false: the modal rail alone (the paper's)")
 
     @model_validator(mode="after")
     def _beam_keys(self) -> Rail:
@@ -211,7 +216,7 @@ class Rail(_Model):
         highest = self.highest_mode_Hz
         if highest is None and self.beam == "timoshenko":
             highest = DEFAULT_TIMOSHENKO_HIGHEST_MODE_HZ
-        beam = RailBeam.of_section(section, self.beam, highest)
+        beam = RailBeam.of_section(section, self.beam, highest, self.residual_flexibility)
         stated = {key: getattr(self, key) for key in RAIL_SECTION_VALUE_KEYS if getattr(self, key) is not None}
         return dataclasses.replace(beam, **stated) if stated else beam
 

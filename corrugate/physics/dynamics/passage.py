@@ -97,6 +97,9 @@ def simulate_load_history(
     if integrator == "zhai":
         result = integrate_zhai(*args, slope_rate=slope_rate)
     elif integrator == "scipy":
+        if beam.residual_flexibility:
+            raise ModelInputError("integrator", "the scipy reference integrates the modal rail only: use zhai "
+                                                "for a rail with the residual flexibility")
         result = integrate_reference(*args, slope_rate=slope_rate)
     else:
         raise ModelInputError("integrator", f"unknown integrator {integrator!r}; allowed: {INTEGRATORS}")
