@@ -47,7 +47,7 @@ def test_scenarios_that_do_not_state_the_beam_keep_their_text_and_identity():
         checked += 1
     assert checked > 20
     plain = scenario_from_dict(TINY)
-    stated = scenario_from_dict(tiny(beam="euler", highest_mode_Hz=None, section=None))
+    stated = scenario_from_dict(tiny(beam="euler", highest_mode_Hz=None, section=None, residual_flexibility=False))
     assert stated.to_yaml() == plain.to_yaml() and scenario_identity(stated) == scenario_identity(plain)
     assert list(plain.canonical()["rail"]) == ["wheel", "analysed_length_m", "run_in_length_m", "ends_seen_by_dynamics"]
 
@@ -81,6 +81,8 @@ def test_the_run_builds_the_rail_beam_the_scenario_states():
     ({"highest_mode_Hz": 5000.0}, {"dynamics": {"overrides": {"rail_mode_count": 60}}},
      "dynamics.overrides.rail_mode_count"),
     ({"beam": "timoshenko"}, {"dynamics": {"model": "prescribed"}}, "rail.beam"),
+    ({"residual_flexibility": True}, {"dynamics": {"model": "prescribed"}}, "rail.residual_flexibility"),
+    ({"residual_flexibility": "sometimes"}, {}, "rail.residual_flexibility"),
 ])
 def test_bad_beam_keys_are_refused_in_one_line(tmp_path, rail, extra, field):
     refused_scenario(tmp_path, yaml.safe_dump({**tiny(**rail), **extra}), field, "validate")
@@ -141,6 +143,23 @@ def test_info_shows_the_rail_beam(tmp_path):
     assert beam["beam"] == "timoshenko" and beam["highest_mode_Hz"] <= 2000.0 and beam["modes"] > 0
     text = runner.invoke(app, ["info", str(out)]).stdout
     assert f"rail: Timoshenko beam (A 77.45 cm^2, I 3217 cm^4, kappa 0.4, G 7.92e+10 Pa), {beam['modes']} modes" in text
+
+
+@pytest.mark.slow
+def test_a_run_with_the_residual_flexibility(tmp_path):
+    """rail.residual_flexibility: true reaches the passages' rail beam, the results file records it
+    (wheel_attributes.rail_beam.residual_flexibility) and info says so; the receptance command names it."""
+    scenario = tmp_path / "r.yaml"
+    scenario.write_text(yaml.safe_dump({**tiny(beam="timoshenko", highest_mode_Hz=2000.0, residual_flexibility=True),
+                                        "dynamics": {"solve_contact": False}}))
+    setup = Simulation(load_scenario(scenario)).setup.wheels[0]
+    assert setup.rail_beam == RailBeam.of_section(CHN60, "timoshenko", 2000.0, residual_flexibility=True)
+    out = tmp_path / "r.h5"
+    result = runner.invoke(app, ["run", str(scenario), "-o", str(out), "--no-progress"])
+    assert result.exit_code == 0, result.stderr
+    assert json.loads(runner.invoke(app, ["info", str(out), "--json"]).stdout)["rail_beam"]["residual_flexibility"]
+    assert "modes to" in runner.invoke(app, ["info", str(out)]).stdout
+    assert "with the truncated modes' residual flexibility" in runner.invoke(app, ["info", str(out)]).stdout
 
 
 def test_receptance_refuses_a_scenario_without_track_model(tmp_path):
