@@ -75,7 +75,19 @@ def load_receptance(
 ) -> np.ndarray:
     """H(f) = P_hat / r_hat [N/m], complex, of the linearised model with the wheel at x_P on the rail of
     `beam`: H = k_H (k_H c^T D^-1 c - 1), D the dynamic stiffness with the contact spring (see `_transfer`
-    for `method`)."""
+    for `method`). A rail with the residual flexibility: H = -1 / (1 / k_H + 1 / D_w + alpha), alpha the
+    track's point receptance (receptance.modal_sum, one eigen-decomposition whatever `method`), D_w the
+    wheel's dynamic stiffness with its suspension and car body (Eqs. 11-12; the same H without it)."""
+    if beam.residual_flexibility:
+        from corrugate.physics.dynamics.receptance import modal_sum  # it builds on this module
+
+        omega = 2.0 * np.pi * np.atleast_1d(np.asarray(frequencies_Hz, dtype=float))
+        p = params
+        spring = p.suspension_stiffness_N_per_m + 1j * omega * p.suspension_damping_N_s_per_m
+        body = p.car_body_mass_kg * omega**2
+        wheel = -p.wheel_mass_kg * omega**2 - spring * body / (spring - body)
+        alpha = modal_sum(params, [position_m], beam)(frequencies_Hz)[0]
+        return -1.0 / (1.0 / contact_stiffness_N_per_m(p, p.static_wheel_load_N) + 1.0 / wheel + alpha)
     model, c, k_h, stiffness = _linear_system(params, position_m, beam)
     response = _transfer(model.mass, model.damping, stiffness, c, frequencies_Hz, method)
     return k_h * (k_h * response - 1.0)
@@ -85,7 +97,12 @@ def rail_receptance(
     params: VehicleTrackParameters, frequencies_Hz, position_m: float, method: str = "auto",
     beam: RailBeam = PAPER_RAIL,
 ) -> np.ndarray:
-    """Point receptance Z_r(x)/F [m/N] of the track alone (no vehicle) for a force on the rail at x."""
+    """Point receptance Z_r(x)/F [m/N] of the track alone (no vehicle) for a force on the rail at x (a rail
+    with the residual flexibility: receptance.modal_sum, one eigen-decomposition whatever `method`)."""
+    if beam.residual_flexibility:
+        from corrugate.physics.dynamics.receptance import modal_sum  # it builds on this module
+
+        return modal_sum(params, [position_m], beam)(frequencies_Hz)[0]
     model = assemble(params, beam)
     track = model.track_slice
     y = -model.contact_vector(position_m)[track]

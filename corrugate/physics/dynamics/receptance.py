@@ -118,7 +118,15 @@ def modal_sum(params: VehicleTrackParameters, positions_m, beam: RailBeam = PAPE
 
 
 def residual_modal_sum(params: VehicleTrackParameters, positions_m, beam: RailBeam = PAPER_RAIL) -> ModalSum:
-    """The point receptances of the track whose rail has, besides its kept modes, the residual flexibility R of
+    """The point receptances of the track whose rail has the residual flexibility of its truncated modes
+    (`residual_state_space`)."""
+    eigenvalues, left, right, constant = residual_state_space(params, positions_m, beam)
+    return ModalSum(left * right.T, eigenvalues, constant.diagonal().copy())
+
+
+def residual_state_space(params: VehicleTrackParameters, positions_m, beam: RailBeam = PAPER_RAIL):
+    """(lambda, left, right, D): alpha_pq = sum_j left[p, j] right[j, q] / (i omega - lambda_j) + D[p, q], the
+    receptances of the track whose rail has, besides its kept modes, the residual flexibility R of
     the truncated ones (residual.residual_flexibility_m_per_N) at the load point P and at every sleeper S.
 
     The rail under the pad forces p (on the rail, upward) and the load F at P deflects at the pads by
@@ -127,7 +135,7 @@ def residual_modal_sum(params: VehicleTrackParameters, positions_m, beam: RailBe
     G = R_SS^-1 (the truncated modes as a spring between the modal rail and the pad tops), and the pad law
     p = kp d + cp d' makes d a first-order state: d' = (p - kp d) / cp. Without pad damping d is static,
     p = (R_SS + 1 / kp)^-1 (B u + R_SP F). The state (u, u', d) gives one eigen-decomposition for every
-    position; the load point enters the input and output only, with the constant R_PP - R_PS G R_SP."""
+    position; the load point enters the input and output only, with the constant R_PQ - R_PS G R_SQ."""
     model = assemble(params, beam)
     track = model.track_slice
     mass, damping, stiffness = model.mass[track], model.damping[track, track], model.stiffness[track, track]
@@ -142,7 +150,7 @@ def residual_modal_sum(params: VehicleTrackParameters, positions_m, beam: RailBe
     positions = np.atleast_1d(np.asarray(positions_m, dtype=float))
     r_ss = residual_flexibility_m_per_N(p, beam, p.sleeper_positions_m)
     r_ps = residual_flexibility_m_per_N(p, beam, positions, p.sleeper_positions_m)  # (P, N)
-    r_pp = np.array([residual_flexibility_m_per_N(p, beam, [x])[0, 0] for x in positions])
+    r_pq = residual_flexibility_m_per_N(p, beam, positions)
     y = np.zeros((positions.size, n))
     y[:, :nm] = model.rail.shapes(positions)
     if cp > 0:
@@ -158,7 +166,7 @@ def residual_modal_sum(params: VehicleTrackParameters, positions_m, beam: RailBe
         inputs = np.concatenate([np.zeros((n, positions.size)), (y.T - pads.T @ g_rsp) / mass[:, None],
                                  g_rsp / cp])
         outputs = np.concatenate([y - r_ps @ gb, np.zeros((positions.size, n)), r_ps @ g], axis=1)
-        constant = r_pp - np.sum(r_ps * g_rsp.T, axis=1)
+        constant = r_pq - r_ps @ g_rsp
     else:
         series = np.linalg.inv(r_ss + np.eye(ns) / kp)      # p = series (B u + R_SP F)
         series = 0.5 * (series + series.T)
@@ -166,10 +174,9 @@ def residual_modal_sum(params: VehicleTrackParameters, positions_m, beam: RailBe
         s_rsp = series @ r_ps.T
         inputs = np.concatenate([np.zeros((n, positions.size)), (y.T - pads.T @ s_rsp) / mass[:, None]])
         outputs = np.concatenate([y - r_ps @ series @ pads, np.zeros((positions.size, n))], axis=1)
-        constant = r_pp - np.sum(r_ps * s_rsp.T, axis=1)
+        constant = r_pq - r_ps @ s_rsp
     eigenvalues, vectors = scipy.linalg.eig(state)
-    right = np.linalg.solve(vectors, inputs)                 # (states, P)
-    return ModalSum((outputs @ vectors) * right.T, eigenvalues, constant)
+    return eigenvalues, outputs @ vectors, np.linalg.solve(vectors, inputs), constant
 
 
 def transfer_receptances(params: VehicleTrackParameters, frequencies_Hz, positions_m,
@@ -177,11 +184,15 @@ def transfer_receptances(params: VehicleTrackParameters, frequencies_Hz, positio
     """alpha_qp(f) [m/N], complex, of the track alone: the rail's deflection at positions_m[q] for a force on
     the rail at positions_m[p] (the point receptances on the diagonal; symmetric, Maxwell-Betti): array
     (P, P, len(frequencies)). One eigen-decomposition for all."""
+    count = len(positions_m)
+    if beam.residual_flexibility:
+        eigenvalues, left, right, constant = residual_state_space(params, positions_m, beam)
+        weights = (left[:, None, :] * right.T[None, :, :]).reshape(count * count, -1)
+        return ModalSum(weights, eigenvalues, constant.reshape(-1))(frequencies_Hz).reshape(count, count, -1)
     model = assemble(params, beam)
     track = model.track_slice
     mass, damping, stiffness = model.mass[track], model.damping[track, track], model.stiffness[track, track]
     n = mass.size
-    count = len(positions_m)
     y = np.zeros((count, n))
     y[:, : model.rail.count] = model.rail.shapes(positions_m)
     eigenvalues, vectors = scipy.linalg.eig(state_matrix(mass, damping, stiffness))
