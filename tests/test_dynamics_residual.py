@@ -9,7 +9,7 @@ import pytest
 from corrugate.physics.dynamics.model import assemble, contact_stiffness_N_per_m
 from corrugate.physics.dynamics.passage import simulate_load_history, simulate_passage
 from corrugate.physics.dynamics.rail_beam import CHN60, RailBeam
-from corrugate.physics.dynamics.receptance import modal_sum, point_receptances
+from corrugate.physics.dynamics.receptance import modal_sum, point_receptances, transfer_receptances
 from corrugate.physics.dynamics.residual import residual_flexibility_m_per_N, residual_static_deflection
 from corrugate.physics.errors import ModelInputError
 from corrugate.scenario.parameter_sets import load_parameter_set
@@ -77,7 +77,8 @@ def test_the_corrected_track_against_the_exact_track(kind, after, tolerance, cor
     """The issue's 37 %: the modal Timoshenko track to 5 kHz (332 modes) against the oracle at 400, 1000, 1072 and
     2000 Hz, mid-span and above the sleeper, is off by up to 37 % without the correction (mid-span 2 kHz, above
     the sleeper at 1072 Hz; tests/test_dynamics_receptance.py); with it within 3 % (measured 2.39 % at mid-span
-    2 kHz, the rest 0.53 % or less: the truncated modes' dynamic part, (f / f_n)^2 of theirs, is what remains).
+    2 kHz, above the sleeper 0.99 % at 2 kHz, 0.53 % at 1072 Hz: the truncated modes' dynamic part, about
+    (f / f_n)^2 of theirs, is what remains).
     The Euler rail to 5 kHz from 8.4 % to within 1 % (measured 0.66 %, above the sleeper at 2 kHz)."""
     receptance, oracle = corrected[kind]
     error = np.abs(receptance / oracle - 1)
@@ -160,3 +161,15 @@ def test_the_reference_integrator_refuses_the_residual_flexibility():
     """solve_ivp integrates the assembled modal matrices only: one line naming the integrator."""
     with pytest.raises(ModelInputError, match="integrator"):
         simulate_passage(JIN, 30.0, np.zeros(10), integrator="scipy", beam=residual_beam("euler"))
+
+
+def test_transfer_receptances_with_the_residual_flexibility_are_reciprocal():
+    """Maxwell-Betti: the two-point receptances of the corrected track (Euler to 5 kHz, points 2.5 m apart) are
+    symmetric to 1e-8 (round-off of the non-symmetric state-space eigenvectors; measured 1e-9), and their diagonal
+    is the point receptance."""
+    f = np.array([50.0, 300.0, 1000.0, 2000.0])
+    beam = residual_beam("euler")
+    alpha = transfer_receptances(JIN, f, [MIDSPAN, MIDSPAN + 2.5], beam)
+    assert np.abs(alpha[0, 1] / alpha[1, 0] - 1).max() < 1e-8
+    point = point_receptances(JIN, f, [MIDSPAN, MIDSPAN + 2.5], beam)
+    assert np.abs(alpha[[0, 1], [0, 1]] / point - 1).max() < 1e-12
