@@ -87,14 +87,14 @@ def passage_cost() -> None:
     depth = np.zeros(5000)
     for beam in (RailBeam("timoshenko", 5000.0), RailBeam("timoshenko", 5000.0, residual_flexibility=True)):
         simulate_passage(P, 30.0, depth[:10], beam=beam)
-        best = min(_timed(lambda: simulate_passage(P, 30.0, depth, beam=beam)) for _ in range(3))
+        best = min(_timed(simulate_passage, P, 30.0, depth, beam=beam) for _ in range(3))
         print(f"passage 5000 steps at 30 m/s, Timoshenko to 5 kHz, residual_flexibility={beam.residual_flexibility}: "
               f"{best:.3f} s")
 
 
-def _timed(call) -> float:
+def _timed(call, *args, **kwargs) -> float:
     start = time.perf_counter()
-    call()
+    call(*args, **kwargs)
     return time.perf_counter() - start
 
 

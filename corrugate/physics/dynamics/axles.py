@@ -53,7 +53,7 @@ def axles_static_state(model: AssembledModel, positions_m, surface_depth_m) -> n
         for x in positions[1:]:
             track = track + static_track_deflection(model, float(x), p.static_wheel_load_N)
         shapes, rail = model.rail.shapes(positions), track[: model.rail.count]
-        deflection = [shapes[a] @ rail for a in range(na)]
+        deflection = np.array([shapes[a] @ rail for a in range(na)])
     u = np.zeros(2 * na + track.size)
     u[2 * na:] = track
     for a in range(na):
