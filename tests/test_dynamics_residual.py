@@ -6,6 +6,7 @@ corrected receptance by an exponential window), and the static states it starts 
 import numpy as np
 import pytest
 
+from corrugate.physics.dynamics.axles import simulate_axles
 from corrugate.physics.dynamics.model import assemble, contact_stiffness_N_per_m
 from corrugate.physics.dynamics.passage import simulate_load_history, simulate_passage
 from corrugate.physics.dynamics.rail_beam import CHN60, RailBeam
@@ -173,3 +174,13 @@ def test_transfer_receptances_with_the_residual_flexibility_are_reciprocal():
     assert np.abs(alpha[0, 1] / alpha[1, 0] - 1).max() < 1e-8
     point = point_receptances(JIN, f, [MIDSPAN, MIDSPAN + 2.5], beam)
     assert np.abs(alpha[[0, 1], [0, 1]] / point - 1).max() < 1e-12
+
+
+@pytest.mark.parametrize("separation_m", [2.5, 20.0])
+def test_two_axles_at_rest_keep_their_static_loads(separation_m):
+    """Two axles on the Timoshenko rail with the residual flexibility, at rest: the static state (each pad its
+    spring in series with R, both loads at once) and the kernel's coupled contacts (the loads solved in turn with
+    the compliance between them) agree: each load W0/2 to 1e-8 (measured 1.6e-4 N, 1.5e-9)."""
+    positions = np.array([np.full(3, MIDSPAN), np.full(3, MIDSPAN + separation_m)])
+    history = simulate_axles(JIN, 1e-5, positions, np.zeros((2, 3)), beam=residual_beam("timoshenko"))
+    assert np.abs(history.load_N[:, 0] / JIN.static_wheel_load_N - 1).max() < 1e-8
