@@ -87,7 +87,7 @@ def test_the_corrected_track_against_the_exact_track(kind, after, tolerance, cor
     assert error.max() == pytest.approx(after, abs=0.002)
 
 
-@pytest.mark.slow
+@pytest.mark.long  # make test-long: a design measurement (which load points), 37 s of one core
 def test_contact_alone_is_not_enough_above_the_sleeper(corrected):
     """Which load points need the correction (docs/dynamics.md): R_PP at the load point alone, added to the modal
     receptance, leaves the Timoshenko rail above the sleeper 14.5 % off at 1072 Hz (the pad under the load then
@@ -164,6 +164,7 @@ def test_the_reference_integrator_refuses_the_residual_flexibility():
         simulate_passage(JIN, 30.0, np.zeros(10), integrator="scipy", beam=residual_beam("euler"))
 
 
+@pytest.mark.long  # make test-long: two eigen-decompositions of the corrected state space, 48 s of one core
 def test_transfer_receptances_with_the_residual_flexibility_are_reciprocal():
     """Maxwell-Betti: the two-point receptances of the corrected track (Euler to 5 kHz, points 2.5 m apart) are
     symmetric to 1e-8 (round-off of the non-symmetric state-space eigenvectors; measured 1e-9), and their diagonal
