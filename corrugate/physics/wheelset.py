@@ -327,9 +327,9 @@ class WheelsetMotion:
         self.settle_iterations = iteration
         return force
 
-    def settle_on_steady_rolling(self, steady_creep_force_x_N: Callable[[np.ndarray], np.ndarray], creep_slope_N,
+    def settle_on_steady_rolling(self, steady_creep_force_x_N: Callable[..., np.ndarray], creep_slope_N,
                                  relative_tolerance: float = 1e-3, max_evaluations: int = 60,
-                                 start_rate_change_rad_per_s: float = 0.0) -> np.ndarray:
+                                 start_rate_change_rad_per_s: float = 0.0, warm_start: bool = False) -> np.ndarray:
         """The steady rotation of `settle`, found from steady-rolling solves alone: the root in omega of the
         torque residual R(omega) = r . Fx(omega) - T, Fx(omega) = steady_creep_force_x_N(d xi(omega)).
 
@@ -341,13 +341,25 @@ class WheelsetMotion:
         changes sign, regula falsi (Illinois) inside the bracket. It stops at the first solve whose |R| is at most
         relative_tolerance of max r_i |Fx_i| (each |Fx_i| at least settle's zero-force floor; the contacts
         are left steady at the returned omega), and raises ModelInputError("drive_torque_N_m") after
-        max_evaluations solves."""
+        max_evaluations solves. With warm_start every solve after the first is asked as
+        steady_creep_force_x_N(d xi, warm_start=True): its fixed point may start from the last solve's
+        tractions (the same fixed point and stop, in fewer steps).
+
+        For Coulomb friction on grids long in the rolling direction this is also the settled start (the
+        runner's choice, corrugate.runner.wheelset): `settle`'s loop integrates the torque residual while
+        the contacts answer a change of omega only as fast as the fixed point contracts, which slows with
+        the elements along the rolling direction, so its residual rings down ever more slowly."""
         slope, floor = self._settling_slope("settle_on_steady_rolling", creep_slope_N)
         r = self.params.radius
         torque = self.params.drive_torque_N_m
 
+        warm: dict = {}  # the first solve's keywords: none
+
         def evaluate(omega):
-            force = np.asarray(steady_creep_force_x_N(self._changes(np.full(2, omega), 0)), dtype=float)
+            nonlocal warm
+            force = np.asarray(steady_creep_force_x_N(self._changes(np.full(2, omega), 0), **warm), dtype=float)
+            if warm_start:
+                warm = {"warm_start": True}
             residual = float(r @ force) - torque
             return residual, force, abs(residual) <= relative_tolerance * float(np.max(r * np.maximum(np.abs(force), floor)))
 

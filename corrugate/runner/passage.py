@@ -98,7 +98,8 @@ class WheelsetMotion(Protocol):
       repeat_creep_force_x_N) once before the first contact step: head_slope_rate_per_s (n_steps, 2) is
       d2w/(dx dt) at each wheel's contact point from its rail's track model (None unless the setups ask for
       it, PassageSetup.slope_rate); steady_creep_force_x_N(changes) -> (2,) solves both wheels' contact at
-      step 0 in steady rolling with the longitudinal creepages changed by `changes`, and
+      step 0 in steady rolling with the longitudinal creepages changed by `changes` (with warm_start=True
+      each fixed point starting from the last solve's tractions), and
       repeat_creep_force_x_N(changes) takes one more fixed-point step of both (TransientRolling.repeat):
       the motion may settle with them, and the wheels' rolling continues from the last such solve;
     - at each step s: creepage_changes() -> (2,) the change of wheel 1's and wheel 2's longitudinal
@@ -308,15 +309,18 @@ class _WheelContact:
             self.creepage[:, 1] = self.lateral
         self.in_contact = False
 
-    def steady_force_x(self, longitudinal_change: float, repeat: bool = False) -> float:
+    def steady_force_x(self, longitudinal_change: float, repeat: bool = False, warm_start: bool = False) -> float:
         """Fx [N] of steady rolling at step 0 with the longitudinal creepage changed by `longitudinal_change`
         (0 out of contact), or with repeat=True of one more fixed-point step towards it from the last state
-        (TransientRolling.repeat); the rolling continues from this state (a free wheelset's settled start)."""
+        (TransientRolling.repeat); the rolling continues from this state (a free wheelset's settled start).
+        warm_start: the steady fixed point starts from the last solve's tractions (ContactSolver.steady_start)."""
         if not self.normal_force[0] > 0.0:
             return 0.0
         base = self.creepage[0]
         creepage = Creepage(float(base[0] + longitudinal_change), float(base[1]), self.setup.creepage.spin)
         gap = self.setup.geometry_gap_m + self.surface[:, 0:self.nx]
+        if warm_start and self.rolling.traction is not None:
+            self.setup.solver.steady_start = self.rolling.traction
         try:
             state = (self.rolling.repeat(creepage) if repeat
                      else self.rolling.start_steady(gap, self.normal_force[0], creepage=creepage))
@@ -406,8 +410,9 @@ def _run_wheels(setups: Sequence[PassageSetup], surfaces: Sequence[np.ndarray], 
             head = None if any(slope is None for slope in slopes) else np.stack(slopes, axis=1)
             try:
                 motion.start_passage(speed_m_per_s, wheels[0].dt, n_steps, head,
-                                     lambda changes: np.array([w.steady_force_x(float(c))
-                                                               for w, c in zip(wheels, changes)]),
+                                     lambda changes, warm_start=False: np.array(
+                                         [w.steady_force_x(float(c), warm_start=warm_start)
+                                          for w, c in zip(wheels, changes)]),
                                      lambda changes: np.array([w.steady_force_x(float(c), repeat=True)
                                                                for w, c in zip(wheels, changes)]))
             except ModelInputError as error:

@@ -3,9 +3,11 @@ of the two-wheel contact loop (corrugate.runner.passage.WheelsetMotion).
 
 Each passage starts from the wheelset's settled steady rotation at the first contact step
 (corrugate.physics.wheelset.WheelsetMotion.settle; with friction that depends on the slip velocity
-settle_on_steady_rolling, whose steady solves exist where the transient fixed point cycles), so the analysed
-rail does not see a start from V / r0, which takes 0.3-0.6 m to settle (docs/dynamics.md); with
-wheelset.initial_twist_rate_rad_per_s the axle's twist rate is then seeded (WheelsetMotion.seed_twist_rate).
+settle_on_steady_rolling, whose steady solves exist where the transient fixed point cycles, and so on a
+contact grid of more than SETTLE_MAX_ELEMENTS_X elements along the rolling direction, where settle's loop
+rings down too slowly), so the analysed rail does not see a start from V / r0, which takes 0.3-0.6 m to
+settle (docs/dynamics.md); with wheelset.initial_twist_rate_rad_per_s the axle's twist rate is then seeded
+(WheelsetMotion.seed_twist_rate).
 """
 
 from __future__ import annotations
@@ -26,6 +28,15 @@ from corrugate.support.errors import InputError
 
 #: the small creepage at which the creep slope f11 of the contact is read (the linear regime)
 SLOPE_CREEPAGE = 1e-6
+#: the most elements along the rolling direction on which a Coulomb contact settles by `settle`'s loop; on
+#: more, by steady solves (settle_on_steady_rolling, each warm-started from the last). settle moves omega by
+#: the torque residual each fixed-point step while the contacts follow omega only as fast as their fixed
+#: point contracts, so the residual rings down as a damped oscillation that slows with the elements along the
+#: rolling direction: at 15 % of mu N (66.8 kN, 120 km/h) by 0.985 / 0.992 / 0.998 per step, a half-period
+#: of 11 / 24 / 33 steps, on 21 x 21 / 84 x 42 / 168 x 42, settled in 554 and 1100 steps on the first two and
+#: left a residual of 8.1 N m (tolerance 1.4 N m) after 3000 on the third (docs/dynamics.md, "Start"). Up to here, the
+#: grids whose results are documented keep their settled start
+SETTLE_MAX_ELEMENTS_X = 84
 
 
 def creep_slope_N(solver, step_m: float, gap_m: np.ndarray, normal_load_N: float, wheel: int) -> float:
@@ -52,6 +63,7 @@ class FreeWheelset:
     slopes_N: tuple
     margin: float                      # stability_margin at the lowest speed of the run
     velocity_dependent_friction: bool = False
+    long_grid: bool = False            # more than SETTLE_MAX_ELEMENTS_X contact elements along the rolling direction
     initial_twist_rate_rad_per_s: Optional[float] = None  # the seed added after settling (None: none)
     motion: Optional[WheelsetMotion] = None
 
@@ -76,6 +88,8 @@ class FreeWheelset:
                                      head_slope_rate_per_s if "rail_head" in self.terms else None)
         if self.velocity_dependent_friction:
             self.motion.settle_on_steady_rolling(steady_creep_force_x_N, self.slopes_N)
+        elif self.long_grid:
+            self.motion.settle_on_steady_rolling(steady_creep_force_x_N, self.slopes_N, warm_start=True)
         else:
             self.motion.settle(steady_creep_force_x_N, repeat_creep_force_x_N, self.slopes_N)
         if self.initial_twist_rate_rad_per_s is not None:
@@ -120,4 +134,4 @@ def free_wheelset(scenario, normal: list[float], slope_of: Callable[[int], float
                          f"{max(slopes):.4g} N; torsional mode {torsional_frequency_Hz(params):.4g} Hz): "
                          f"raise the inertia")
     return FreeWheelset(params, tuple(w.creepage_terms), slopes, margin, law.velocity_dependent,
-                        w.initial_twist_rate_rad_per_s)
+                        scenario.contact.elements_x > SETTLE_MAX_ELEMENTS_X, w.initial_twist_rate_rad_per_s)
