@@ -28,14 +28,12 @@ from corrugate.support.errors import InputError
 
 #: the small creepage at which the creep slope f11 of the contact is read (the linear regime)
 SLOPE_CREEPAGE = 1e-6
-#: the most elements along the rolling direction on which a Coulomb contact settles by `settle`'s loop; on
-#: more, by steady solves (settle_on_steady_rolling, each warm-started from the last). settle moves omega by
-#: the torque residual each fixed-point step while the contacts follow omega only as fast as their fixed
-#: point contracts, so the residual rings down as a damped oscillation that slows with the elements along the
-#: rolling direction: at 15 % of mu N (66.8 kN, 120 km/h) by 0.985 / 0.992 / 0.998 per step, a half-period
-#: of 11 / 24 / 33 steps, on 21 x 21 / 84 x 42 / 168 x 42, settled in 554 and 1100 steps on the first two and
-#: left a residual of 8.1 N m (tolerance 1.4 N m) after 3000 on the third (docs/dynamics.md, "Start"). Up to here, the
-#: grids whose results are documented keep their settled start
+#: the most contact elements along the rolling direction on which a Coulomb wheelset settles by `settle`'s loop;
+#: on more, by steady solves (settle_on_steady_rolling, each warm-started from the last). settle moves omega by
+#: the torque residual every fixed-point step while the contacts follow omega only as fast as their fixed point
+#: contracts: the residual rings down as a damped oscillation whose decay a step nears one as the elements along
+#: the rolling direction grow, and beyond this count its 3000 steps stop short of the tolerance at low adhesion
+#: (docs/dynamics.md, "Start", with the measurements)
 SETTLE_MAX_ELEMENTS_X = 84
 
 
