@@ -185,3 +185,59 @@ def test_two_axles_at_rest_keep_their_static_loads(separation_m):
     positions = np.array([np.full(3, MIDSPAN), np.full(3, MIDSPAN + separation_m)])
     history = simulate_axles(JIN, 1e-5, positions, np.zeros((2, 3)), beam=residual_beam("timoshenko"))
     assert np.abs(history.load_N[:, 0] / JIN.static_wheel_load_N - 1).max() < 1e-8
+
+
+def test_the_kink_over_a_pad_is_the_shear_of_a_point_support():
+    """Timoshenko's statics: Q = kGA (w' - psi), psi continuous and Q jumping by the pad force F at a point
+    support, so the deflection line under a load has a slope jump F / kGA at each pad; the influence line
+    z(s) (the deflection under a unit load at s) then has slopes +- F / kGA on either side of the pad under
+    the load, F the force of that pad for the load above it. The exact track's one-sided slopes at the
+    sleeper, Richardson-extrapolated from d = 2.5 and 1.25 mm (the slope is linear in d to the curvature),
+    against F / kGA with F from the corrected model's static state (F = kb (Z_s - Z_b), the sleeper's
+    equilibrium; 0.494 of the load; the model deflects as the exact track to 1e-10 at rest): within 1e-4
+    (measured 2.5e-5, the extrapolation's remainder). The Euler track's slope there falls like d: no kink."""
+    d = np.array([0.0025, 0.00125])
+    points = np.concatenate([[SLEEPER], SLEEPER + d, SLEEPER - d])
+    slopes = {}
+    for kind in EXACT:
+        z = point_receptance(JIN, EXACT[kind], points, [0.0])[:, 0].real
+        slopes[kind] = (z[1:3] - z[0]) / d, (z[3:5] - z[0]) / d
+    model = assemble(JIN, residual_beam("timoshenko"))
+    nm, ns = model.rail.count, JIN.sleeper_count
+    u, _ = residual_static_deflection(model, [SLEEPER], [1.0])
+    pad = JIN.ballast_stiffness_N_per_m * (u[nm:nm + ns] - u[nm + ns:nm + 2 * ns])[ns // 2]
+    for side in slopes["timoshenko"]:
+        assert 2 * side[1] - side[0] == pytest.approx(pad / KGA, rel=1e-4)
+    for side in slopes["euler"]:
+        assert abs(2 * side[1] - side[0]) < 1e-3 * pad / KGA
+
+
+@pytest.mark.long  # make test-long: one eigen-decomposition of the corrected state space, about 35 s of one core
+def test_the_sleeper_passing_load_is_the_response_to_the_static_profile():
+    """The load of a wheel rolling on smooth rail over the corrected Timoshenko track (to 5 kHz) at 10 m/s against
+    a frequency-domain prediction that shares no time stepping with it: the exact track's static deflection
+    under the moving load, P0 alpha0(x) (oracle, 600 points per bay, its cusp over each pad included), taken as
+    an irregularity, its harmonics at n v / pitch (n <= 300) times the linear load transfer
+    -1 / (1 / k_H + 1 / D_w + alpha(omega)), alpha the corrected receptance averaged over the bay. The time
+    domain's steady range (the last 1.2 m of 2.4 m from a mid-span: the start transient is gone after 0.6 m)
+    -1428 .. +978 N against the prediction's -1417 .. +970 N: within 2 % (measured 0.8 %; the prediction is
+    first order in the position-dependent part of the receptance)."""
+    points = 600
+    x = SLEEPER + JIN.sleeper_pitch_m * np.arange(points) / points
+    load0, v = JIN.static_wheel_load_N, 10.0
+    profile = point_receptance(JIN, EXACT["timoshenko"], x, [0.0])[:, 0].real
+    n = np.arange(1, 301)
+    s = 2j * np.pi * n * v / JIN.sleeper_pitch_m
+    sums = modal_sum(JIN, x, residual_beam("timoshenko"))
+    alpha = (sums.weights @ (1.0 / (s[None, :] - sums.eigenvalues[:, None])) + sums.constant[:, None]).mean(axis=0)
+    spring = JIN.suspension_stiffness_N_per_m + s * JIN.suspension_damping_N_s_per_m
+    body = -JIN.car_body_mass_kg * s**2
+    wheel = JIN.wheel_mass_kg * s**2 - spring * body / (spring - body)
+    transfer = -1.0 / (1.0 / contact_stiffness_N_per_m(JIN, load0) + 1.0 / wheel + alpha)
+    harmonics = np.fft.rfft(load0 * profile)[1:301] / points
+    phase = np.exp(2j * np.pi * np.outer(np.arange(2000) / 2000, n))
+    predicted = 2 * np.real(phase @ (transfer * harmonics))
+    history = simulate_passage(JIN, v, np.zeros(3001), start_position_m=MIDSPAN - 2.4, beam=residual_beam("timoshenko"))
+    steady = history.delta_load_N[history.position_m >= history.position_m[-1] - 1.2]
+    assert steady.min() == pytest.approx(predicted.min(), rel=0.02)
+    assert steady.max() == pytest.approx(predicted.max(), rel=0.02)
