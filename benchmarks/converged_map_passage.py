@@ -22,7 +22,7 @@ import os
 import time
 from pathlib import Path
 
-from corrugate.runner.converged_run import _dense_pair, repeated_onto_fine
+from corrugate.runner.converged_run import _dense_pair, hand_over_start, repeated_onto_fine
 from corrugate.runner.pair_choice import explicit_scenario, pick_pair
 from corrugate.runner.simulation import Simulation
 from corrugate.scenario.loading import load_scenario, scenario_from_dict
@@ -66,6 +66,8 @@ def main() -> None:
         parts[f"build_{name}"] = time.process_time() - t0
     surface = simulations["coarse"].initial_surface_depth_m
     for name, start in (("coarse", surface), ("fine", repeated_onto_fine(surface))):
+        if name == "fine":
+            hand_over_start(simulations["coarse"], simulations["fine"])
         t0 = time.process_time()
         try:
             simulations[name]._passage(0, start, None)

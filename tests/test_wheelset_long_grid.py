@@ -122,3 +122,71 @@ def test_settle_and_steady_solves_agree_where_both_settle():
     assert root_wheels.last == pytest.approx(loop_wheels.last, rel=2e-3)
     print(f"omega {loop.motion.state[2]:.7g} ({loop.motion.settle_iterations} steps) and "
           f"{roots.motion.state[2]:.7g} ({roots.motion.settle_iterations} solves) rad/s")
+
+
+#: the coarse grid of a Richardson pair whose fine grid is LONG (corrugate.runner.converged_run): half its elements
+COARSE = ContactGrid(50, 5, 16.8e-3 / 50, 3.4e-3)
+
+
+def test_the_fine_passage_gets_the_coarse_settled_start():
+    """hand_over_start on a pair whose fine grid settles by steady solves: each fine wheel's first steady solve
+    starts from the traction its coarse contact settled at, repeated onto the fine cells (not the coarse
+    passage's first steady traction), and the fine wheelset's root-finder from the coarse settled rate changes,
+    one per wheelset in order; the coarse record is emptied for the next passage."""
+    from types import SimpleNamespace
+
+    from corrugate.runner.converged_run import hand_over_start
+    from corrugate.runner.wheelset import FreeWheelset
+
+    def simulation(long_grid, settled_traction=None, first=None):
+        solver = SimpleNamespace(settled_traction=settled_traction, first_steady_traction=first, steady_start=None)
+        motion = FreeWheelset(None, (), (), 1.0, long_grid=long_grid)
+        return SimpleNamespace(setup=SimpleNamespace(wheelset_motion=motion, wheels=(SimpleNamespace(solver=solver),)))
+
+    settled_traction = np.arange(12.0).reshape(2, 2, 3)
+    coarse = simulation(False, settled_traction, first=np.zeros((2, 2, 3)))
+    coarse.setup.wheelset_motion.settled_rate_changes.extend([0.5, 0.25])
+    fine = simulation(True)
+    hand_over_start(coarse, fine)
+    start = fine.setup.wheels[0].solver.steady_start
+    assert start.shape == (2, 2, 6) and np.array_equal(start[..., ::2], settled_traction) \
+        and np.array_equal(start[..., 1::2], settled_traction)
+    assert fine.setup.wheelset_motion.start_rate_changes == [0.5, 0.25]
+    assert coarse.setup.wheelset_motion.settled_rate_changes == []
+    short = simulation(False)  # a fine grid that settles by settle's loop: the first steady traction, no rate
+    hand_over_start(simulation(False, settled_traction, first=np.ones((2, 2, 3))), short)
+    assert np.array_equal(short.setup.wheels[0].solver.steady_start, np.ones((2, 2, 6)))
+    assert short.setup.wheelset_motion.start_rate_changes == []
+
+
+@pytest.mark.slow  # 10-20 s: settle's loop on 50 x 5 and two settled starts on 100 x 5
+def test_the_handed_over_start_settles_where_the_cold_start_does():
+    """On 100 x 5 (long) the start handed over from the settled 50 x 5 grid of the same patch (as
+    converged_run.hand_over_start hands it to a pair's fine passage: the coarse settled rate change as the
+    root-finder's start, the coarse settled traction repeated onto the fine cells as its first solve's start)
+    against the cold start (omega = 0, zero traction). Each stops at a torque residual of at most 1e-3 of max
+    r |Fx| (settle_on_steady_rolling's test, asserted on the handed-over state), so their Fx differ by at most
+    2e-3 (both ends of the band): the tolerance on Fx; their omega by the same band over the torque-omega curve's
+    slope, whose secant from omega = 0 is within 10 % of its tangent at 15 % of mu N: 2e-3 x 1.1, the tolerance
+    3e-3 (as for settle against the steady solves above). The handed-over start needs no more solves."""
+    from corrugate.runner.converged_run import repeated_onto_fine
+
+    coarse, coarse_wheels = settled(COARSE)
+    assert not coarse.long_grid
+    cold, cold_wheels = settled(LONG)
+    scenario = motor_scenario(LONG)
+    wheels = Wheels(scenario)
+    slope = creep_slope_N(wheels.rolling.solver, LONG.dx, wheels.gap, LOAD_N, 1)
+    handed = free_wheelset(scenario, [LOAD_N, LOAD_N], lambda i: slope)
+    handed.start_rate_changes = list(coarse.settled_rate_changes)
+    wheels.rolling.solver.steady_start = repeated_onto_fine(coarse_wheels.rolling.traction)
+    handed.start_passage(SPEED, LONG.dx / SPEED, 10, np.zeros((10, 2)), wheels.steady, wheels.repeat)
+    assert handed.start_rate_changes == []  # used
+    r0 = handed.params.radius
+    assert abs(r0 @ wheels.last - handed.params.drive_torque_N_m) <= 1e-3 * np.max(r0 * np.abs(wheels.last))
+    assert handed.motion.state[2] == pytest.approx(cold.motion.state[2], rel=3e-3)
+    assert wheels.last == pytest.approx(cold_wheels.last, rel=2e-3)
+    assert handed.motion.settle_iterations <= cold.motion.settle_iterations
+    print(f"omega coarse {coarse.motion.state[2]:.7g}, cold {cold.motion.state[2]:.7g} "
+          f"({cold.motion.settle_iterations} solves), handed over {handed.motion.state[2]:.7g} "
+          f"({handed.motion.settle_iterations} solves) rad/s")

@@ -18,7 +18,9 @@ only, including the track model's integration step). A free wheelset turns in ea
 under that grid's own creep forces (its own settled start and motion). The fine passage's first steady
 solve starts its fixed point from the coarse passage's first steady traction repeated onto the fine cells
 (ContactSolver.steady_start: the same fixed point and stopping test as from zero, in about 3/4 of the
-steps), and both grids' steady solves take their steps far from the fixed point no tighter than their
+steps; a Coulomb free wheelset that settles by steady solves on the fine grid, corrugate.runner.wheelset,
+starts each wheelset's root-finder from the coarse passage's settled rate change and its first solve from
+the traction the coarse contact settled at: hand_over_start), and both grids' steady solves take their steps far from the fixed point no tighter than their
 change needs (ContactSolver.inexact_steady: the same stop, about 0.6 of the Gauss-Seidel sweeps). The
 wear the passage leaves on each coarse cell is Richardson's 2 w_fine - w_coarse, w_fine the fine wear averaged onto the coarse cells; the
 frictional and creep work likewise, and the power ratio is the ratio of the extrapolated works, whose
@@ -42,6 +44,7 @@ from corrugate.runner.checks import with_run_options
 from corrugate.runner.pair_choice import explicit_scenario, pair_solver, pick_pair
 from corrugate.runner.records import PassageRecord
 from corrugate.runner.simulation import Simulation
+from corrugate.runner.wheelset import FreeWheelset
 from corrugate.scenario.loading import load_scenario
 
 #: what a results file and `corrugate info` record as the method
@@ -121,11 +124,27 @@ class ConvergedSimulation(Simulation):
                 return None
             return lambda s, _n: on_step(min(n_coarse, round((offset + s) * n_coarse / total)), n_coarse)
         coarse = self.coarse._passage(k, surface, part(0))
-        for coarse_wheel, fine_wheel in zip(self.coarse.setup.wheels, self.fine.setup.wheels):
-            start = coarse_wheel.solver.first_steady_traction
-            fine_wheel.solver.steady_start = None if start is None else repeated_onto_fine(start)
+        hand_over_start(self.coarse, self.fine)
         fine = self.fine._passage(k, repeated_onto_fine(surface), part(n_coarse))
         return extrapolated_record(coarse, fine, surface, self.setup.grid)
+
+
+def hand_over_start(coarse: Simulation, fine: Simulation) -> None:
+    """After the coarse passage, the fine passage's start: each wheel's first steady solve starts from the
+    coarse passage's first steady traction repeated onto the fine cells or, for a Coulomb free wheelset that
+    settles by steady solves on the fine grid (corrugate.runner.wheelset.SETTLE_MAX_ELEMENTS_X), from the
+    traction it settled at, and each wheelset's root-finder from its settled rate change."""
+    coarse_motion, fine_motion = coarse.setup.wheelset_motion, fine.setup.wheelset_motion
+    settled = isinstance(fine_motion, FreeWheelset) and fine_motion.long_grid and \
+        not fine_motion.velocity_dependent_friction
+    for coarse_wheel, fine_wheel in zip(coarse.setup.wheels, fine.setup.wheels):
+        start = coarse_wheel.solver.settled_traction if settled else coarse_wheel.solver.first_steady_traction
+        fine_wheel.solver.steady_start = None if start is None else repeated_onto_fine(start)
+    if settled:
+        fine_motion.start_rate_changes = list(coarse_motion.settled_rate_changes)
+    for motion in (coarse_motion, fine_motion):  # each passage records its own
+        if isinstance(motion, FreeWheelset):
+            motion.settled_rate_changes.clear()
 
 
 def extrapolated_record(coarse: PassageRecord, fine: PassageRecord, surface: np.ndarray,

@@ -417,6 +417,8 @@ def _run_wheels(setups: Sequence[PassageSetup], surfaces: Sequence[np.ndarray], 
                                                                for w, c in zip(wheels, changes)]))
             except ModelInputError as error:
                 raise PassageFailure(float(positions[0]), f"the wheelset: {error}") from None
+            for setup, wheel in zip(setups, wheels):  # the settled start, for a pair's other grid
+                setup.solver.settled_traction = wheel.rolling.traction
             for s in range(n_steps):
                 if on_step is not None and s % report_every == 0:
                     on_step(s, n_steps)

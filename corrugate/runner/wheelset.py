@@ -12,7 +12,7 @@ settle (docs/dynamics.md); with wheelset.initial_twist_rate_rad_per_s the axle's
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable, Optional
 
 import numpy as np
@@ -64,6 +64,11 @@ class FreeWheelset:
     long_grid: bool = False            # more than SETTLE_MAX_ELEMENTS_X contact elements along the rolling direction
     initial_twist_rate_rad_per_s: Optional[float] = None  # the seed added after settling (None: none)
     motion: Optional[WheelsetMotion] = None
+    #: on a long grid, the rate changes [rad/s] the next passages' root-finders start from, one per start_passage
+    #: in order (each used once; none: 0, the stated creepages)
+    start_rate_changes: list = field(default_factory=list)
+    #: the settled rate change [rad/s] of each start_passage, in order (before any seeded twist rate)
+    settled_rate_changes: list = field(default_factory=list)
 
     def attributes(self) -> dict:
         """What the results file records of the wheelset (root attribute `wheelset`, JSON)."""
@@ -87,9 +92,12 @@ class FreeWheelset:
         if self.velocity_dependent_friction:
             self.motion.settle_on_steady_rolling(steady_creep_force_x_N, self.slopes_N)
         elif self.long_grid:
-            self.motion.settle_on_steady_rolling(steady_creep_force_x_N, self.slopes_N, warm_start=True)
+            start = self.start_rate_changes.pop(0) if self.start_rate_changes else 0.0
+            self.motion.settle_on_steady_rolling(steady_creep_force_x_N, self.slopes_N,
+                                                 start_rate_change_rad_per_s=start, warm_start=True)
         else:
             self.motion.settle(steady_creep_force_x_N, repeat_creep_force_x_N, self.slopes_N)
+        self.settled_rate_changes.append(float(self.motion.state[2]))
         if self.initial_twist_rate_rad_per_s is not None:
             self.motion.seed_twist_rate(self.initial_twist_rate_rad_per_s)
 

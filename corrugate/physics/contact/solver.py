@@ -68,6 +68,9 @@ class ContactSolver(ABC):
         self.steady_start: np.ndarray | None = None
         #: the traction of the first steady solve since reset() (None before it)
         self.first_steady_traction: np.ndarray | None = None
+        #: the traction a free wheelset's contact settled at, at the start of the last passage (set by the
+        #: runner, corrugate.runner.passage; None before)
+        self.settled_traction: np.ndarray | None = None
         self.kernels = InfluenceKernels.build(grid, material)
         self._border = grid.border_mask()
 
