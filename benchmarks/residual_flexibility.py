@@ -19,7 +19,7 @@ import numpy as np
 sys.path[:0] = [str(Path(__file__).resolve().parents[1]), str(Path(__file__).resolve().parents[1] / "tests")]
 from oracles.track_stiffness import Rail, point_receptance  # noqa: E402
 
-from corrugate.physics.dynamics.model import contact_stiffness_N_per_m  # noqa: E402
+from corrugate.physics.dynamics.frequency import wheel_load_transfer  # noqa: E402
 from corrugate.physics.dynamics.passage import simulate_load_history, simulate_passage  # noqa: E402
 from corrugate.physics.dynamics.rail_beam import CHN60, RailBeam  # noqa: E402
 from corrugate.physics.dynamics.receptance import modal_sum, point_receptances  # noqa: E402
@@ -53,14 +53,7 @@ def receptance_errors() -> None:
 
 
 def load_transfer(beam, x, s):
-    sums = modal_sum(P, [x], beam)
-    alpha = (sums.weights @ (1.0 / (s[None, :] - sums.eigenvalues[:, None])))[0]
-    if sums.constant is not None:
-        alpha = alpha + sums.constant[0]
-    spring = P.suspension_stiffness_N_per_m + s * P.suspension_damping_N_s_per_m
-    body = -P.car_body_mass_kg * s**2
-    wheel = P.wheel_mass_kg * s**2 - spring * body / (spring - body)
-    return -1.0 / (1.0 / contact_stiffness_N_per_m(P, P.static_wheel_load_N) + 1.0 / wheel + alpha)
+    return wheel_load_transfer(P, modal_sum(P, [x], beam).at_laplace(s)[0], s)
 
 
 def time_against_frequency_domain() -> None:

@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from corrugate.physics.dynamics.axles import simulate_axles
-from corrugate.physics.dynamics.model import assemble, contact_stiffness_N_per_m
+from corrugate.physics.dynamics.frequency import wheel_load_transfer
+from corrugate.physics.dynamics.model import assemble
 from corrugate.physics.dynamics.passage import simulate_load_history, simulate_passage
 from corrugate.physics.dynamics.rail_beam import CHN60, RailBeam
 from corrugate.physics.dynamics.receptance import modal_sum, point_receptances, transfer_receptances
@@ -103,15 +104,7 @@ def test_contact_alone_is_not_enough_above_the_sleeper(corrected):
 def load_transfer(beam, x, s):
     """P / r of the wheel at rest at x on the track of `beam` at complex frequencies s: -1 / (1 / k_H + 1 / D_w +
     alpha), D_w the wheel with its suspension and car body, alpha the track's point receptance (modal_sum)."""
-    p = JIN
-    sums = modal_sum(p, [x], beam)
-    alpha = (sums.weights @ (1.0 / (s[None, :] - sums.eigenvalues[:, None])))[0]
-    if sums.constant is not None:
-        alpha = alpha + sums.constant[0]
-    spring = p.suspension_stiffness_N_per_m + s * p.suspension_damping_N_s_per_m
-    body = -p.car_body_mass_kg * s**2
-    wheel = p.wheel_mass_kg * s**2 - spring * body / (spring - body)
-    return -1.0 / (1.0 / contact_stiffness_N_per_m(p, p.static_wheel_load_N) + 1.0 / wheel + alpha)
+    return wheel_load_transfer(JIN, modal_sum(JIN, [x], beam).at_laplace(s)[0], s)
 
 
 @pytest.mark.slow
@@ -228,12 +221,8 @@ def test_the_sleeper_passing_load_is_the_response_to_the_static_profile():
     profile = point_receptance(JIN, EXACT["timoshenko"], x, [0.0])[:, 0].real
     n = np.arange(1, 301)
     s = 2j * np.pi * n * v / JIN.sleeper_pitch_m
-    sums = modal_sum(JIN, x, residual_beam("timoshenko"))
-    alpha = (sums.weights @ (1.0 / (s[None, :] - sums.eigenvalues[:, None])) + sums.constant[:, None]).mean(axis=0)
-    spring = JIN.suspension_stiffness_N_per_m + s * JIN.suspension_damping_N_s_per_m
-    body = -JIN.car_body_mass_kg * s**2
-    wheel = JIN.wheel_mass_kg * s**2 - spring * body / (spring - body)
-    transfer = -1.0 / (1.0 / contact_stiffness_N_per_m(JIN, load0) + 1.0 / wheel + alpha)
+    alpha = modal_sum(JIN, x, residual_beam("timoshenko")).at_laplace(s).mean(axis=0)
+    transfer = wheel_load_transfer(JIN, alpha, s)
     harmonics = np.fft.rfft(load0 * profile)[1:301] / points
     phase = np.exp(2j * np.pi * np.outer(np.arange(2000) / 2000, n))
     predicted = 2 * np.real(phase @ (transfer * harmonics))

@@ -69,6 +69,25 @@ def _transfer(mass, damping, stiffness, vector, frequencies_Hz, method="auto") -
     return ((left * right)[None, :] / (1j * omega[:, None] - eigenvalues[None, :])).sum(axis=1)
 
 
+def wheel_dynamic_stiffness_N_per_m(params: VehicleTrackParameters, s) -> np.ndarray:
+    """D_w(s) of the wheel with its suspension and car body (Eqs. 11-12), u_w = -P / D_w under a contact load P
+    at the Laplace variable s (i omega on the frequency axis): M_w s^2 + K B / (K - B), K = K_c + C_c s the
+    suspension, B = -M_c s^2 the car body."""
+    p = params
+    s = np.asarray(s, dtype=complex)
+    s2 = s * s
+    spring = p.suspension_stiffness_N_per_m + s * p.suspension_damping_N_s_per_m
+    body = -p.car_body_mass_kg * s2
+    return p.wheel_mass_kg * s2 - spring * body / (spring - body)
+
+
+def wheel_load_transfer(params: VehicleTrackParameters, receptance_m_per_N, s) -> np.ndarray:
+    """P / r at the Laplace variable s of the wheel on a rail of point receptance alpha (receptance_m_per_N at
+    the same s) through the linearised Hertz spring at the static load: -1 / (1 / k_H + 1 / D_w + alpha)."""
+    k_h = contact_stiffness_N_per_m(params, params.static_wheel_load_N)
+    return -1.0 / (1.0 / k_h + 1.0 / wheel_dynamic_stiffness_N_per_m(params, s) + receptance_m_per_N)
+
+
 def load_receptance(
     params: VehicleTrackParameters, frequencies_Hz, position_m: float, method: str = "auto",
     beam: RailBeam = PAPER_RAIL,
@@ -82,12 +101,8 @@ def load_receptance(
         from corrugate.physics.dynamics.receptance import modal_sum  # it builds on this module
 
         omega = 2.0 * np.pi * np.atleast_1d(np.asarray(frequencies_Hz, dtype=float))
-        p = params
-        spring = p.suspension_stiffness_N_per_m + 1j * omega * p.suspension_damping_N_s_per_m
-        body = p.car_body_mass_kg * omega**2
-        wheel = -p.wheel_mass_kg * omega**2 - spring * body / (spring - body)
         alpha = modal_sum(params, [position_m], beam)(frequencies_Hz)[0]
-        return -1.0 / (1.0 / contact_stiffness_N_per_m(p, p.static_wheel_load_N) + 1.0 / wheel + alpha)
+        return wheel_load_transfer(params, alpha, 1j * omega)
     model, c, k_h, stiffness = _linear_system(params, position_m, beam)
     response = _transfer(model.mass, model.damping, stiffness, c, frequencies_Hz, method)
     return k_h * (k_h * response - 1.0)

@@ -26,7 +26,7 @@ import numpy as np
 import scipy.linalg
 from scipy.optimize import minimize_scalar
 
-from corrugate.physics.dynamics.frequency import state_matrix
+from corrugate.physics.dynamics.frequency import state_matrix, wheel_dynamic_stiffness_N_per_m
 from corrugate.physics.dynamics.model import assemble, contact_stiffness_N_per_m
 from corrugate.physics.dynamics.parameters import VehicleTrackParameters
 from corrugate.physics.dynamics.residual import residual_flexibility_m_per_N
@@ -91,10 +91,14 @@ class ModalSum:
 
     def __call__(self, frequencies_Hz) -> np.ndarray:
         omega = 2.0 * np.pi * np.atleast_1d(np.asarray(frequencies_Hz, dtype=float))
-        out = np.empty((self.weights.shape[0], omega.size), dtype=complex)
-        for start in range(0, omega.size, CHUNK):
-            w = omega[start:start + CHUNK]
-            out[:, start:start + CHUNK] = self.weights @ (1.0 / (1j * w[None, :] - self.eigenvalues[:, None]))
+        return self.at_laplace(1j * omega)
+
+    def at_laplace(self, s) -> np.ndarray:
+        """alpha_p at the Laplace variables s (complex; i omega on the frequency axis): (P, len(s))."""
+        s = np.atleast_1d(np.asarray(s, dtype=complex))
+        out = np.empty((self.weights.shape[0], s.size), dtype=complex)
+        for start in range(0, s.size, CHUNK):
+            out[:, start:start + CHUNK] = self.weights @ (1.0 / (s[None, start:start + CHUNK] - self.eigenvalues[:, None]))
         if self.constant is not None:
             out += self.constant[:, None]
         return out
@@ -214,9 +218,7 @@ def two_wheel_load_ratio(params: VehicleTrackParameters, frequencies_Hz, positio
     most nearly real and negative, 2 arg(alpha_12) - arg(a + alpha_11) - arg(a + alpha_22) = pi."""
     alpha = transfer_receptances(params, frequencies_Hz, positions_m, beam)
     omega = 2.0 * np.pi * np.asarray(frequencies_Hz)
-    spring = params.suspension_stiffness_N_per_m + 1j * omega * params.suspension_damping_N_s_per_m
-    body = params.car_body_mass_kg * omega ** 2
-    wheel = -params.wheel_mass_kg * omega ** 2 - spring * body / (spring - body)
+    wheel = wheel_dynamic_stiffness_N_per_m(params, 1j * omega)
     a = 1.0 / contact_stiffness_N_per_m(params, params.static_wheel_load_N) + 1.0 / wheel
     q = alpha[0, 1] * alpha[1, 0] / ((a + alpha[0, 0]) * (a + alpha[1, 1]))
     return np.abs(1.0 / (1.0 - q))
