@@ -16,10 +16,25 @@ over the sleeper pitch p, so windows shorter than p agree only by chance. Given 
 that holds MIN_SETTLED_WINDOWS windows of the smallest whole number of pitches at least m lambda long is
 cut into those instead (each window then averages the same whole periods); a shorter line keeps the
 wavelength windows, exactly as without p.
+
+Rails that hardly couple. The modes of two rails are the eigenvalues of the 2 x 2 transfer matrix
+H = [[a, b], [c, d]] (rail_pair_modes), formed where every entry has settled. The cross responses b, c of
+rails coupled only through the axle are small against the line's transient and noise and may never settle by
+their own relative criterion, while a, d have. The modes are then bounded instead (rail_pair_growth_bounds):
+every eigenvalue satisfies (lambda - a)(lambda - d) = b c, so min(|lambda - a|, |lambda - d|) <= r =
+sqrt(|b| |c|), and it lies in the union of the closed discs of radius r about a and d. Where the discs are
+disjoint (|a - d| > 2 r) each holds exactly one: the eigenvalues of [[a, t b], [t c, d]] move continuously with
+t from a and d (t = 0) to the matrix's (t = 1) and never leave the union, whose two parts are apart. |b| and
+|c| are not known where they have not settled: they are bounded by what their line shows over the part of the
+rail its row's own rate (a for b, d for c) is taken on: `Settled.bound`, the largest |H| of the windows there
+and of their joint fit. A mode's growth |1 + lambda| - 1 then lies in [|1 + a| - r - 1, |1 + a| + r - 1] (its
+disc's; the triangle inequality, the end values reached on the disc), or in the hull of both discs'
+intervals where they are not apart; an interval that excludes 0 decides the mode's sign.
 """
 
 from __future__ import annotations
 
+import cmath
 import math
 from dataclasses import dataclass
 
@@ -66,12 +81,14 @@ def ratio_of(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, wavelength_m:
 @dataclass(frozen=True)
 class Settled:
     """H of the settled part (NaN if none), where it starts [m, the rail's x; NaN if none], its windows,
-    and H fitted over the whole interior (the estimator before the settled part was sought)."""
+    H fitted over the whole interior (the estimator before the settled part was sought) and, if asked for
+    (settled_ratio's bound_windows), the largest |H| the lines show over their last windows (NaN if not)."""
 
     ratio: complex
     start_m: float
     windows: int
     whole_interior_ratio: complex
+    bound: float = math.nan
 
 
 def window_cells(wavelength_m: float, dx_m: float, period_m: float | None = None) -> int:
@@ -85,13 +102,20 @@ def window_cells(wavelength_m: float, dx_m: float, period_m: float | None = None
 
 
 def settled_ratio(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, wavelength_m: float,
-                  others: tuple = (), period_m: float | None = None) -> Settled:
+                  others: tuple = (), period_m: float | None = None, bound_windows: int = 0) -> Settled:
     """H on the settled part of the lines (the module's criterion). `x_m` evenly spaced cell centres in the
     rolling direction (decreasing for a backward passage: its rail is entered at its end). `others`: the
     other wavelengths of a multi-sine probe, fitted with lambda in every window (lambda's own windows).
     `period_m`: the sleeper pitch [m]; windows of whole pitches where the lines hold MIN_SETTLED_WINDOWS of
     them, else (and without it) the wavelength windows. Each call decides for its own lines: the shorter
-    rail of the length check may get the wavelength windows where the whole interior gets the pitch ones."""
+    rail of the length check may get the wavelength windows where the whole interior gets the pitch ones.
+
+    `bound_windows` > 0: `bound` = max(|T|, max_i |H_i|) over the last that many windows, T their joint fit:
+    the size of the response over that part of the rail whether or not it settles (NaN if the lines hold fewer
+    windows). For a cross response H_ij it is given the windows of its row's own settled H_ii: the lines of one
+    rail share x and so the windows, and the bound covers the fit over exactly the part H_ii is taken on and
+    every window's fit in it (T is in the max because a fit over several windows is their mean only where the
+    window is a whole number of wavelengths on the cell grid)."""
     wear, probe, x_m = (np.asarray(a, dtype=float) for a in (wear, probe, x_m))
     whole = ratio_of(wear, probe, x_m, wavelength_m, others)
     n = x_m.size
@@ -106,6 +130,11 @@ def settled_ratio(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, waveleng
         return Settled(nan, math.nan, 0, whole)
     windows = [ratio_of(wear[n - (i + 1) * cells:n - i * cells], probe[n - (i + 1) * cells:n - i * cells],
                         x_m[n - (i + 1) * cells:n - i * cells], wavelength_m, others) for i in range(count)]
+    bound = math.nan
+    if 0 < bound_windows <= count:
+        first = n - bound_windows * cells
+        span = ratio_of(wear[first:], probe[first:], x_m[first:], wavelength_m, others)
+        bound = max([abs(span)] + [abs(h) for h in windows[:bound_windows]])
     best = None
     for k in range(MIN_SETTLED_WINDOWS - 1, count):
         first = n - (k + 1) * cells
@@ -114,10 +143,10 @@ def settled_ratio(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, waveleng
             break
         best = (tail, first, k + 1)
     if best is None:
-        return Settled(nan, math.nan, 0, whole)
+        return Settled(nan, math.nan, 0, whole, bound)
     tail, first, used = best
     dx = float(x_m[1] - x_m[0])  # signed: the settled part's start is its first cell's upstream edge
-    return Settled(tail, float(x_m[first] - 0.5 * dx), used, whole)
+    return Settled(tail, float(x_m[first] - 0.5 * dx), used, whole, bound)
 
 
 def shorter_rail(line: np.ndarray) -> np.ndarray:
@@ -146,6 +175,47 @@ def rail_pair_modes(transfer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         vectors[:, k] = v * (abs(big) / big)
     order = np.argsort(-np.abs(vectors[0, :]) ** 2, kind="stable")
     return values[order], vectors[:, order]
+
+
+def rail_pair_growth_bounds(transfer: np.ndarray, cross_bound: np.ndarray) -> np.ndarray:
+    """Bounds (mode, [low, high]) of the modes' growth |1 + lambda| - 1 of a 2 x 2 transfer matrix whose
+    diagonal H_11, H_22 has settled but a cross entry has not (NaN); NaN where H is finite (the modes are
+    formed: rail_pair_modes) or a diagonal entry is not. `cross_bound` (2, 2): the bound of |H_ij| on its row's
+    settled windows (Settled.bound; its diagonal unused); a settled cross entry counts with the larger of |H_ij|
+    and its bound. r = sqrt(|H_12| |H_21|) (the module's docstring): mode k's interval is the disc about H_kk's
+    where |H_11 - H_22| - r exceeds both cross bounds. That makes the discs disjoint, and the mode in the disc
+    about H_11 has |v_2 / v_1| = |H_21| / |lambda - H_22| <= |H_21| / (|H_11 - H_22| - r) < 1 (row 2 of
+    H v = lambda v), so it is the one with the larger share on rail 1 (mode 1 of rail_pair_modes), and the
+    other mode is mostly rail 2. Otherwise both modes get the hull of the two discs' intervals."""
+    transfer = np.asarray(transfer, dtype=complex)
+    out = np.full((2, 2), math.nan)
+    a, d = complex(transfer[0, 0]), complex(transfer[1, 1])
+    if np.all(np.isfinite(transfer)) or not (cmath.isfinite(a) and cmath.isfinite(d)):
+        return out
+    size = [float(np.fmax(abs(complex(transfer[i, j])), cross_bound[i, j])) for i, j in ((0, 1), (1, 0))]
+    if not all(math.isfinite(s) for s in size):
+        return out
+    r = math.sqrt(size[0] * size[1])
+    discs = np.array([[max(abs(1.0 + h) - r, 0.0) - 1.0, abs(1.0 + h) + r - 1.0] for h in (a, d)])
+    if abs(a - d) - r > max(size):
+        return discs
+    return np.array([[discs[:, 0].min(), discs[:, 1].max()]] * 2)
+
+
+def bounded_growth(bounds: np.ndarray) -> np.ndarray:
+    """The growth whose sign bounds ([low, high] on axis 1: (mode, 2, ...)) decide: low where low > 0, high
+    where high < 0, NaN where the interval holds 0 or is not known. Shape (mode, ...)."""
+    low, high = np.asarray(bounds, dtype=float)[:, 0], np.asarray(bounds, dtype=float)[:, 1]
+    return np.where(low > 0, low, np.where(high < 0, high, math.nan))
+
+
+def mode_verdicts(growth: np.ndarray, bounds: np.ndarray | None, codes: np.ndarray) -> list:
+    """`verdicts` of the modes: of their growth where formed, else of the sign their bounds decide (no bounds:
+    a file written before them)."""
+    growth = np.asarray(growth, dtype=float)
+    if bounds is not None:
+        growth = np.where(np.isfinite(growth), growth, bounded_growth(bounds))
+    return verdicts(growth, codes)
 
 
 def reason_names(code) -> list[str]:
