@@ -10,7 +10,7 @@ import json
 import numpy as np
 
 from corrugate.analysis.contact_energy import file_energy
-from corrugate.analysis.growth_estimate import growth_of, reason_names, verdicts
+from corrugate.analysis.growth_estimate import growth_of, mode_verdicts, reason_names, verdicts
 from corrugate.analysis.initiation import (impulse_test_peaks, initiation_summary, peaks_speed_m_per_s,
     rolling_directions)
 from corrugate.analysis.metrics import dominant_wavelength_m, elements_x, surface_drift_m
@@ -182,18 +182,22 @@ def _listed(values):
 def _rail_pair_summary(ds) -> dict:
     """Of a file of both rails with the rails probed alone: the transfer matrix H_ij (wheel i, probe rail j,
     speed, wavelength) and its modes (mode, ...), each mode's growth, rail shares (mode, wheel, ...) and
-    verdict; nothing for a file without them."""
+    verdict, and where the modes are not formed their bounds (mode, [low, high], ...; null in a file written
+    before them); nothing for a file without them."""
     if "transfer_real" not in ds:
         return {}
     reasons = ds["mode_unresolved_reasons"].values
     growth = ds["mode_growth_per_passage"].values
+    bounds = ds["mode_growth_bounds_per_passage"].values if "mode_growth_bounds_per_passage" in ds else None
     return {"transfer_matrix": {"real": _listed(ds["transfer_real"].values), "imag": _listed(ds["transfer_imag"].values)},
             "superposition_relative_change": _listed(ds["superposition_relative_change"].values),
             "mode_ratio": {"real": _listed(ds["mode_ratio_real"].values), "imag": _listed(ds["mode_ratio_imag"].values)},
             "mode_growth_per_passage": _listed(growth),
             "mode_rail_share": _listed(ds["mode_rail_share"].values),
-            "mode_verdict": verdicts(growth, reasons),
-            "mode_unresolved_because": np.frompyfunc(reason_names, 1, 1)(reasons).tolist()}
+            "mode_verdict": mode_verdicts(growth, bounds, reasons),
+            "mode_unresolved_because": np.frompyfunc(reason_names, 1, 1)(reasons).tolist(),
+            "transfer_abs_bound": _listed(ds["transfer_abs_bound"].values) if "transfer_abs_bound" in ds else None,
+            "mode_growth_bounds_per_passage": None if bounds is None else _listed(bounds)}
 
 
 def _growth_rates_summary(path, ds) -> dict:

@@ -208,16 +208,24 @@ def _verdict_text(verdict, because) -> str:
 
 def _format_rail_pair(summary: dict) -> str:
     """The modes of the rail pair per point: each mode's growth per passage, its share on rail 1 and 2, verdict."""
-    lines = ["rail pair (each rail probed alone; modes of the 2 x 2 transfer matrix H_ij, mode 1 mostly rail 1):",
-             f"{'km/h':>6} {'lambda mm':>9} {'mode 1 growth':>13} {'shares 1/2':>11}  {'verdict':<12} "
-             f"{'mode 2 growth':>13} {'shares 1/2':>11}  verdict"]
+    bounds = summary.get("mode_growth_bounds_per_passage")
+    bounded = bounds is not None and any(x is not None for mode in bounds for end in mode for row in end for x in row)
+    width = 21 if bounded else 13
+    lines = ["rail pair (each rail probed alone; modes of the 2 x 2 transfer matrix H_ij, mode 1 mostly rail 1"
+             + ("; [low, high]: the bounds of a mode not formed" if bounded else "") + "):",
+             f"{'km/h':>6} {'lambda mm':>9} {'mode 1 growth':>{width}} {'shares 1/2':>11}  {'verdict':<12} "
+             f"{'mode 2 growth':>{width}} {'shares 1/2':>11}  verdict"]
     for i, v in enumerate(summary["speed_m_per_s"]):
         for j, w in enumerate(summary["wavelength_m"]):
             cells = []
             for m in range(2):
                 share = [summary["mode_rail_share"][m][r][i][j] for r in range(2)]
                 text = "-" if None in share else f"{share[0]:.2f}/{share[1]:.2f}"
-                cells.append(f"{_or_dash(summary['mode_growth_per_passage'][m][i][j], '+.3e'):>13} {text:>11}  "
+                growth = _or_dash(summary['mode_growth_per_passage'][m][i][j], '+.3e')
+                low, high = (None, None) if bounds is None else (bounds[m][0][i][j], bounds[m][1][i][j])
+                if growth == "-" and low is not None and high is not None:
+                    growth = f"[{low:+.2e},{high:+.2e}]"
+                cells.append(f"{growth:>{width}} {text:>11}  "
                              f"{_verdict_text(summary['mode_verdict'][m][i][j], summary['mode_unresolved_because'][m][i][j]):<12}")
             lines.append(f"{3.6 * v:>6.1f} {1e3 * w:>9.2f} " + " ".join(cells))
     return "\n".join(lines)

@@ -14,7 +14,10 @@ What the map knows of each point (corrugate-growth-3): `unresolved_reasons`, a c
 ratio of the earlier estimator (`ratio_whole_interior_real`, `_imag`); for both rails of a wheelset the
 transfer matrix H_ij (`transfer_real`, `_imag`: dims wheel i, probe_rail j) and its modes (`mode` dimension:
 `mode_ratio_real`, `_imag`, `mode_growth_per_passage`, `mode_vector_real`, `_imag` and `mode_rail_share`
-per wheel, `mode_unresolved_reasons`).
+per wheel, `mode_unresolved_reasons`). Optional (maps written since the bounded modes): `transfer_abs_bound`
+(the same dims as `transfer_real`: a bound of an unsettled |H_ij|, i != j) and `mode_growth_bounds_per_passage`
+(mode, bound [low, high], speed, wavelength: the modes' growth where they are bounded but not formed); a file
+without them reads as one whose modes have no bounds.
 
 `open_growth` is the one reader: it upgrades the files of earlier layouts (`corrugate-growth-1`, `-2`) to
 today's (`upgrade_growth`), so nothing above this module knows their names.

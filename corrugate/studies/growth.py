@@ -30,7 +30,10 @@ on both rails, and H is formed per rail from that rail's wear and profile: the m
 dimension (wheel 1 first) in the file, in `GrowthMap` and in the JSON (`corrugate plot GROWTH.h5 growth
 --wheel 1|2` draws one rail's). Each rail is also probed alone, for the transfer matrix H_ij (rail i's
 response to the probe on rail j) and its eigenvalues and eigenvectors, the growth rates of the rail pair
-with each mode's rail shares: two more passages per point.
+with each mode's rail shares: two more passages per point. Where a cross response has not settled but both
+rails' own have, the modes are not formed but bounded (corrugate.analysis.growth_estimate,
+rail_pair_growth_bounds: discs about H_11 and H_22 of radius sqrt(|H_12| |H_21|), each |H_ij| bounded on the
+windows of its row's own H_ii), and a mode whose interval of growth excludes 0 is judged from it.
 
 Each point is judged (`checks`): it is "unresolved", never "grows", where it has no settled part or its
 sign of growth changes with b0 / 2 (amplitude: one more passage per point, and the relative change
@@ -74,7 +77,7 @@ from typing import Optional
 import numpy as np
 
 from corrugate.analysis.growth_estimate import (LENGTH_CHECK_FRACTION, SETTLED_TOLERANCE, WINDOW_MIN_M, growth_of,
-    rail_pair_modes, reason_names, settled_ratio, shorter_rail, verdicts)
+    mode_verdicts, rail_pair_growth_bounds, rail_pair_modes, reason_names, settled_ratio, shorter_rail, verdicts)
 from corrugate.analysis.probe_groups import probe_groups
 from corrugate.analysis.traffic import growth_rates
 from corrugate.io.growth_file import GROWTH_FORMAT, NOT_JUDGED, UNRESOLVED_REASONS, write_growth_dataset
@@ -334,6 +337,8 @@ class GrowthMap:
     transfer: Optional[np.ndarray] = None            # two rails: H_ij (wheel i, probe rail j, speed, wavelength)
     mode_unresolved_reasons: Optional[np.ndarray] = None  # two rails: per mode (mode, speed, wavelength)
     probe_groups: tuple = ()          # multi-sine probes: the wavelengths of each probe passage (empty: one each)
+    transfer_bound: Optional[np.ndarray] = None      # two rails: a bound of |H_ij| (i != j) on the windows its row's
+                                                     # H_ii settled on (growth_estimate.Settled.bound; NaN: none)
 
     @property
     def relative_growth_per_passage(self) -> np.ndarray:
@@ -374,6 +379,26 @@ class GrowthMap:
         return values, vectors
 
     @property
+    def mode_growth_bounds(self) -> np.ndarray:
+        """Two rails: bounds (mode, [low, high], speed, wavelength) of the modes' growth per passage where H_ij
+        is not formed but its diagonal has settled (growth_estimate.rail_pair_growth_bounds); NaN elsewhere."""
+        shape = self.transfer.shape[2:]
+        bounds = np.full((2, 2) + shape, math.nan)
+        if self.transfer_bound is None:
+            return bounds
+        for index in np.ndindex(*shape):
+            at = (slice(None), slice(None)) + index
+            bounds[at] = rail_pair_growth_bounds(self.transfer[at], self.transfer_bound[at])
+        return bounds
+
+    @property
+    def mode_intervals(self) -> np.ndarray:
+        """Two rails: each mode's growth per passage as an interval (mode, [low, high], speed, wavelength): a
+        point where the modes are formed, their bounds where not (mode_growth_bounds), NaN where neither."""
+        growth = growth_of(self.modes[0])
+        return np.where(np.isfinite(growth)[:, None], growth[:, None], self.mode_growth_bounds)
+
+    @property
     def superposition_relative_change(self) -> np.ndarray:
         """Two rails: |H_i(in phase) - (H_i1 + H_i2)| / |H_i(in phase)|: the in-phase probe against the
         matrix applied to (1, 1) (linear in b0: zero but for the response's own nonlinearity)."""
@@ -405,6 +430,7 @@ class GrowthMap:
                **({"probe_groups_m": [list(group) for group in self.probe_groups]} if self.probe_groups else {})}
         if self.transfer is not None:
             values, vectors = self.modes
+            bounds = self.mode_growth_bounds
             out.update({"transfer_matrix": {"real": _json_values(self.transfer.real),
                                             "imag": _json_values(self.transfer.imag)},
                         "superposition_relative_change": _json_values(self.superposition_relative_change),
@@ -412,9 +438,12 @@ class GrowthMap:
                         "mode_rail_share": _json_values(np.abs(vectors) ** 2),
                         "mode_ratio": {"real": _json_values(values.real), "imag": _json_values(values.imag)},
                         "mode_vector": {"real": _json_values(vectors.real), "imag": _json_values(vectors.imag)},
-                        "mode_verdict": verdicts(growth_of(values), self.mode_unresolved_reasons),
+                        "mode_verdict": mode_verdicts(growth_of(values), bounds, self.mode_unresolved_reasons),
                         "mode_unresolved_because": np.frompyfunc(reason_names, 1, 1)(
-                            self.mode_unresolved_reasons).tolist()})
+                            self.mode_unresolved_reasons).tolist(),
+                        "transfer_abs_bound": _json_values(self.transfer_bound if self.transfer_bound is not None
+                                                           else np.full(self.transfer.shape, math.nan)),
+                        "mode_growth_bounds_per_passage": _json_values(bounds)})
         return {"wheel": list(self.wheels), **out} if self.wheels else out
 
 
@@ -439,15 +468,24 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     after each passage (corrugate.cli.progress.points_progress)."""
     checks = tuple(checks)
     tasks = plan_tasks(scenario, speeds_m_per_s, wavelengths_m, probe_amplitude_m, checks, probes_per_passage)
-    groups = map_probe_groups(wavelengths_m, probes_per_passage)
-    group_of = {group[j]: (group[0] if len(group) == 1 else group, group[:j] + group[j + 1:])
-                for group in groups for j in range(len(group))}
     base_dir = str(scenario._base_dir)
     futures = [client.submit(run_task, t.scenario, base_dir, pure=False) for t in tasks]
     for count, _ in enumerate(as_they_finish(futures, lambda: None), start=1):
         if progress is not None:
             progress(count, len(tasks), count, len(tasks))
     results = [future.result() for future in futures]  # a fault of the program re-raised here, with its traceback
+    return map_of_passages(scenario, tasks, results, speeds_m_per_s, wavelengths_m, probe_amplitude_m, checks,
+                           probes_per_passage)
+
+
+def map_of_passages(scenario, tasks: list[Task], results: list[dict], speeds_m_per_s: list[float],
+                    wavelengths_m: list[float], probe_amplitude_m: float = DEFAULT_PROBE_AMPLITUDE_M,
+                    checks=DEFAULT_CHECKS, probes_per_passage: int = 1) -> GrowthMap:
+    """The map of growth_map from its passages: `results` (run_task's, one per task of plan_tasks, in order)."""
+    checks = tuple(checks)
+    groups = map_probe_groups(wavelengths_m, probes_per_passage)
+    group_of = {group[j]: (group[0] if len(group) == 1 else group, group[:j] + group[j + 1:])
+                for group in groups for j in range(len(group))}
     for task, result in zip(tasks, results):
         if "error" in result:
             raise InputError(f"--speeds {task.speed_m_per_s:g} m/s", f"{_passage_name(task)}: {result['error']}")
@@ -467,6 +505,7 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     settled = np.zeros(shape, dtype=bool)
     half_settled = np.zeros(shape, dtype=bool)
     matrix = {name: np.full((rails, rails) + shape[1:], NAN) for name in ("ratio", "short", "fine")}
+    cross_bound = {name: np.full((rails, rails) + shape[1:], math.nan) for name in matrix}
     failed = np.zeros(shape[1:], dtype=bool)
     passages = {(t.speed_m_per_s, t.wavelength_m, t.probe_amplitude_m, t.probe_rail, t.fine_grid): r
                 for t, r in zip(tasks, results)}
@@ -475,20 +514,21 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
     pitch = [wheel_parameters(scenario, number).sleeper_pitch_m if scenario.dynamics.model == "track" else None
              for number in wheels]  # each rail's sleeper pitch: its windows (none on the rig's prescribed load)
 
-    def response(result, ref, wheel, probe_wheel, wavelength):
+    def response(result, ref, wheel, probe_wheel, wavelength, spans=(0, 0)):
         """The settled fit and the shorter rail's of the probe's own part of wear and profile (the scenario's
         rail may have that wavelength too: the reference is subtracted), with the other members of its
         multi-sine probe fitted beside it, in windows of whole sleeper pitches of the worn rail where the
-        lines hold two (corrugate.analysis.growth_estimate.settled_ratio)."""
+        lines hold two (corrugate.analysis.growth_estimate.settled_ratio); `spans`: the last windows each
+        one's bound is taken on (0: none)."""
         others = group_of[wavelength][1]
         w = np.asarray(result["wear"][wheel]) - np.asarray(ref["wear"][wheel])
         z = np.asarray(result["profile"][probe_wheel]) - np.asarray(ref["profile"][probe_wheel])
         x = np.asarray(result["x"])
         if sign < 0:  # a backward passage enters the rail at its end: the lines in the rolling direction
             w, z, x = w[::-1], z[::-1], x[::-1]
-        return (settled_ratio(w, z, x, wavelength, others, pitch[wheel]),
+        return (settled_ratio(w, z, x, wavelength, others, pitch[wheel], spans[0]),
                 settled_ratio(shorter_rail(w), shorter_rail(z), shorter_rail(x), wavelength, others,
-                              pitch[wheel]).ratio)
+                              pitch[wheel], spans[1]))
 
     for i, v in enumerate(speeds_m_per_s):
         for j, wavelength in enumerate(wavelengths_m):
@@ -503,7 +543,7 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
                 settled[w, i, j] = np.isfinite(fit.ratio)  # else the whole interior's rate, marked not settled
                 est["ratio"][w, i, j] = fit.ratio if settled[w, i, j] else fit.whole_interior_ratio
                 est["whole"][w, i, j], start[w, i, j] = fit.whole_interior_ratio, fit.start_m
-                est["short"][w, i, j] = short
+                est["short"][w, i, j] = short.ratio
                 if "amplitude" in checks:
                     half, _ = response(passages[(v, probe, 0.5 * probe_amplitude_m, None, False)], ref, w, w,
                                        wavelength)
@@ -513,15 +553,21 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
                     fine, _ = response(passages[(v, probe, probe_amplitude_m, None, True)], ref_fine, w, w,
                                        wavelength)
                     est["fine"][w, i, j] = fine.ratio
-                if rails == 2:
-                    for p in range(rails):  # H_wp: rail w's response to the probe on rail p alone
+                if rails == 2:  # H_wp: rail w's response to the probe on rail p alone, H_ww first: the cross
+                    own: dict = {}  # response's bound is taken on the windows H_ww settled on (none: no bound)
+                    for p in (w, 1 - w):
+                        spans = (0, 0) if p == w else (own["ratio"].windows, own["short"].windows)
                         fit, short = response(passages[(v, probe, probe_amplitude_m, p + 1, False)], ref, w, p,
-                                              wavelength)
-                        matrix["ratio"][w, p, i, j], matrix["short"][w, p, i, j] = fit.ratio, short
+                                              wavelength, spans)
+                        matrix["ratio"][w, p, i, j], matrix["short"][w, p, i, j] = fit.ratio, short.ratio
+                        cross_bound["ratio"][w, p, i, j], cross_bound["short"][w, p, i, j] = fit.bound, short.bound
+                        fine = None
                         if "grid" in checks:
                             fine, _ = response(passages[(v, probe, probe_amplitude_m, p + 1, True)], ref_fine,
-                                               w, p, wavelength)
-                            matrix["fine"][w, p, i, j] = fine.ratio
+                                               w, p, wavelength, (0, 0) if p == w else (own["fine"].windows, 0))
+                            matrix["fine"][w, p, i, j], cross_bound["fine"][w, p, i, j] = fine.ratio, fine.bound
+                        if p == w:
+                            own = {"ratio": fit, "short": short, "fine": fine}
     for name in fields:
         est[name][:, failed] = NAN
     measured = ~failed
@@ -544,14 +590,16 @@ def growth_map(scenario, speeds_m_per_s: list[float], wavelengths_m: list[float]
                          unresolved_reasons=reasons[0], settled_start_m=start[0], ratio_whole_interior=est["whole"][0])
     growth = GrowthMap(speeds, wavelengths, est["ratio"], est["half"], wheels=wheels, **common,
                        unresolved_reasons=reasons, settled_start_m=start, ratio_whole_interior=est["whole"],
-                       transfer=matrix["ratio"])
+                       transfer=matrix["ratio"], transfer_bound=cross_bound["ratio"])
     values, _ = growth.modes
-    others = {}
-    for name in ("short", "fine"):
-        others[name] = GrowthMap(speeds, wavelengths, est[name], est[name], 0.0, 0.0, transfer=matrix[name]).modes[0]
-    growth.mode_unresolved_reasons = _judge(values, np.isfinite(values), {"length": others["short"],
-                                                                          "grid": others["fine"]},
-                                            tuple(c for c in checks if c != "amplitude"))
+    others = {name: GrowthMap(speeds, wavelengths, est[name], est[name], 0.0, 0.0, transfer=matrix[name],
+                              transfer_bound=cross_bound[name]) for name in ("short", "fine")}
+    mode_checks = tuple(c for c in checks if c != "amplitude")
+    formed = _judge(values, np.isfinite(values), {"length": others["short"].modes[0],
+                                                  "grid": others["fine"].modes[0]}, mode_checks)
+    bounded = _judge_bounded(growth.mode_intervals, {"length": others["short"].mode_intervals,
+                                                     "grid": others["fine"].mode_intervals}, mode_checks)
+    growth.mode_unresolved_reasons = np.where(np.isfinite(values) | (bounded < 0), formed, bounded).astype(np.int8)
     growth.mode_unresolved_reasons[:, failed] = NOT_JUDGED
     return growth
 
@@ -563,6 +611,23 @@ def _judge(ratio: np.ndarray, settled: np.ndarray, variants: dict, checks) -> np
     for name in checks:
         reasons |= np.where(_sign_changes(ratio, variants[name]), UNRESOLVED_REASONS[name], 0).astype(np.int8)
     return reasons
+
+
+def _interval_sign(intervals: np.ndarray) -> np.ndarray:
+    """+1 / -1 where a growth interval (mode, [low, high], ...) lies above / below 0; 0 where it holds 0 or is
+    not known."""
+    return np.where(intervals[:, 0] > 0, 1, np.where(intervals[:, 1] < 0, -1, 0))
+
+
+def _judge_bounded(intervals: np.ndarray, variants: dict, checks) -> np.ndarray:
+    """mode_unresolved_reasons of modes bounded but not formed whose interval decides a sign: the bit of each
+    check whose variant's interval (its formed growth, or its bound) does not decide the same sign; -1 where
+    the interval does not decide (those keep the formed modes' judgement: not settled)."""
+    sign = _interval_sign(intervals)
+    reasons = np.zeros(sign.shape, dtype=np.int8)
+    for name in checks:
+        reasons |= np.where(_interval_sign(variants[name]) != sign, UNRESOLVED_REASONS[name], 0).astype(np.int8)
+    return np.where(sign == 0, -1, reasons).astype(np.int8)
 
 
 def _passage_name(task: Task) -> str:
@@ -674,6 +739,13 @@ def _optional(dims, growth: GrowthMap) -> dict:
             "mode_vector_imag": (per_mode_rail, vectors.imag),
             "mode_rail_share": (per_mode_rail, np.abs(vectors) ** 2, {"units": "1"}),
             "mode_unresolved_reasons": (per_mode, growth.mode_unresolved_reasons),
+        })
+    if growth.transfer is not None and growth.transfer_bound is not None:
+        out.update({
+            "transfer_abs_bound": (("wheel", "probe_rail", "speed", "wavelength"), growth.transfer_bound, {
+                "units": "1", "long_name": "bound of |H_ij| (i != j) on the windows H_ii settled on"}),
+            "mode_growth_bounds_per_passage": (("mode", "bound", "speed", "wavelength"), growth.mode_growth_bounds, {
+                "units": "1", "long_name": "bounds of the growth of modes not formed: bound 0 the low, 1 the high"}),
         })
     return out
 
