@@ -6,6 +6,7 @@ diagonal, a small cross response that never settles) with its verdicts, its file
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -102,13 +103,12 @@ def test_the_bound_of_a_cross_response_is_the_largest_window_on_the_span_it_is_g
     local = np.repeat(per_window, cells)
     wear = (local * 5e-7 * np.exp(1j * (2 * math.pi * x / wavelength + 0.3))).real + 1e-9
     fit = settled_ratio(wear, probe, x, wavelength, bound_windows=3)
-    assert fit.bound == pytest.approx(max(abs(h) for h in per_window[-3:]), rel=1e-12)
+    assert fit.bound == pytest.approx(max(abs(h) for h in per_window[-3:]), rel=1e-12) and fit.bound < 3e-6
     joint = ratio_of(wear[-3 * cells:], probe[-3 * cells:], x[-3 * cells:], wavelength)
     assert abs(joint - per_window[-3:].mean()) < 1e-12 * abs(per_window).max()
     plain = settled_ratio(wear, probe, x, wavelength)
-    assert (plain.ratio, plain.start_m, plain.windows) == (fit.ratio, fit.start_m, fit.windows) or (
-        math.isnan(plain.ratio.real) and math.isnan(fit.ratio.real) and plain.windows == fit.windows == 0)
-    assert math.isnan(plain.bound) and math.isnan(settled_ratio(wear, probe, x, wavelength, bound_windows=7).bound)
+    assert repr(replace(fit, bound=math.nan)) == repr(plain) and math.isnan(plain.bound)
+    assert math.isnan(settled_ratio(wear, probe, x, wavelength, bound_windows=7).bound), "only 6 windows"
 
 
 # ------------------------------------------------------------------ the map from synthetic passages
