@@ -217,6 +217,7 @@ def test_a_pair_that_hardly_couples_gets_its_modes_sign_from_the_bound(synthetic
         assert bounds[0, 0, 0, column[0.0182]] - 1e-12 <= value <= bounds[0, 1, 0, column[0.0182]] + 1e-12
 
 
+@pytest.mark.slow
 def test_a_rail_pair_file_holds_the_bounds_and_info_gives_the_bounded_verdict(synthetic_map, tmp_path, monkeypatch):
     """The map's file holds `mode_growth_bounds_per_passage` (mode, bound, speed, wavelength) and
     `transfer_abs_bound` as the map has them (bit for bit); `info` gives the bounds, the same mode verdicts as
