@@ -227,6 +227,10 @@ def test_pitch_windows_give_the_wavelength_windows_answer_without_pitch_modulati
     plain, pitched = settled_ratio(w, z, x, 0.0311), settled_ratio(w, z, x, 0.0311, period_m=PITCH)
     assert abs(plain.ratio - h) < 1e-9 * abs(h) and abs(pitched.ratio - h) < 1e-9 * abs(h)
     assert pitched.windows == 3 and plain.windows == len(x) // window_cells(0.0311, DX)
+    # the windows each reports: one pitch, and the two wavelengths of at least WINDOW_MIN_M (to the cell: 1e-12 m)
+    assert pitched.window_m == pytest.approx(PITCH, abs=1e-12)
+    assert plain.window_m == pytest.approx(window_cells(0.0311, DX) * DX, abs=1e-12)
+    assert plain.window_m == pytest.approx(0.0622, abs=0.5 * DX)
 
 
 def test_lines_too_short_for_two_pitch_windows_are_estimated_exactly_as_before():
@@ -244,3 +248,5 @@ def test_lines_too_short_for_two_pitch_windows_are_estimated_exactly_as_before()
     short = [shorter_rail(v) for v in (w, z, x)]
     assert repr(settled_ratio(*short, 0.0311, period_m=PITCH)) == repr(settled_ratio(*short, 0.0311))
     assert settled_ratio(w, z, x, 0.0311, period_m=PITCH).windows == 2
+    assert settled_ratio(w, z, x, 0.0311, period_m=PITCH).window_m == pytest.approx(PITCH, abs=1e-12)
+    assert settled_ratio(*short, 0.0311, period_m=PITCH).window_m == pytest.approx(0.0622, abs=0.5 * DX)

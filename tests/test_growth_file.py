@@ -51,7 +51,8 @@ def _growth_map(wheels=()):
     reasons = np.zeros(shape, dtype=np.int8)
     reasons.reshape(-1)[0] = UNRESOLVED_REASONS["amplitude"]
     return GrowthMap(SPEEDS, WAVELENGTHS, ratio, 1.01 * ratio, 1e-6, 0.028, wheels=wheels, checks=("amplitude",),
-                     unresolved_reasons=reasons, settled_start_m=np.full(shape, 0.1), ratio_whole_interior=ratio)
+                     unresolved_reasons=reasons, settled_start_m=np.full(shape, 0.1), settled_window_m=np.full(shape, 0.6),
+                     ratio_whole_interior=ratio)
 
 
 def _measured_scenario(folder, rails="one"):
@@ -69,7 +70,8 @@ def _measured_scenario(folder, rails="one"):
 
 
 #: what the checks added (corrugate-growth-3): a file of an earlier layout has none of it
-JUDGED = ("unresolved_reasons", "settled_start_m", "ratio_whole_interior_real", "ratio_whole_interior_imag")
+JUDGED = ("unresolved_reasons", "settled_start_m", "settled_window_m", "ratio_whole_interior_real",
+          "ratio_whole_interior_imag")
 
 
 def _as_written_by_the_earlier_layout(path, layout="corrugate-growth-1"):
@@ -118,8 +120,9 @@ def test_a_growth_file_draws_without_its_scenario_folder_and_without_building_a_
     if earlier_layout:  # judged nothing: every point "not judged", never "grows" or "unresolved"
         assert np.all(ds["unresolved_reasons"].values == NOT_JUDGED) and info["checks"] == []
         assert {v for row in info["verdict"] for v in row} == {"not judged"}
-        assert info["settled_start_m"] is None
+        assert info["settled_start_m"] is None and info["settled_window_m"] is None
     else:
+        assert {v for row in info["settled_window_m"] for v in row} == {0.6}  # the stored windows, as written
         assert info["verdict"][0][0] == "unresolved" and info["unresolved_because"][0][0] == ["amplitude"]
         assert {v for row in info["verdict"] for v in row[1:]} <= {"grows", "levels"}
 

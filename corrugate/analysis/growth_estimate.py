@@ -81,14 +81,17 @@ def ratio_of(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, wavelength_m:
 @dataclass(frozen=True)
 class Settled:
     """H of the settled part (NaN if none), where it starts [m, the rail's x; NaN if none], its windows,
-    H fitted over the whole interior (the estimator before the settled part was sought) and, if asked for
-    (settled_ratio's bound_windows), the largest |H| the lines show over their last windows (NaN if not)."""
+    H fitted over the whole interior (the estimator before the settled part was sought), if asked for
+    (settled_ratio's bound_windows) the largest |H| the lines show over their last windows (NaN if not), and the
+    length of the windows the lines were cut into [m] (whole sleeper pitches or whole wavelengths; NaN for a
+    line of one cell)."""
 
     ratio: complex
     start_m: float
     windows: int
     whole_interior_ratio: complex
     bound: float = math.nan
+    window_m: float = math.nan
 
 
 def window_cells(wavelength_m: float, dx_m: float, period_m: float | None = None) -> int:
@@ -125,9 +128,10 @@ def settled_ratio(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, waveleng
         if n // pitch_cells >= MIN_SETTLED_WINDOWS:
             cells = pitch_cells
     count = n // cells
+    window_m = cells * abs(float(x_m[1] - x_m[0])) if n > 1 else math.nan
     nan = complex(math.nan, math.nan)
     if count < MIN_SETTLED_WINDOWS:
-        return Settled(nan, math.nan, 0, whole)
+        return Settled(nan, math.nan, 0, whole, window_m=window_m)
     windows = [ratio_of(wear[n - (i + 1) * cells:n - i * cells], probe[n - (i + 1) * cells:n - i * cells],
                         x_m[n - (i + 1) * cells:n - i * cells], wavelength_m, others) for i in range(count)]
     bound = math.nan
@@ -143,10 +147,10 @@ def settled_ratio(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, waveleng
             break
         best = (tail, first, k + 1)
     if best is None:
-        return Settled(nan, math.nan, 0, whole, bound)
+        return Settled(nan, math.nan, 0, whole, bound, window_m)
     tail, first, used = best
     dx = float(x_m[1] - x_m[0])  # signed: the settled part's start is its first cell's upstream edge
-    return Settled(tail, float(x_m[first] - 0.5 * dx), used, whole, bound)
+    return Settled(tail, float(x_m[first] - 0.5 * dx), used, whole, bound, window_m)
 
 
 def shorter_rail(line: np.ndarray) -> np.ndarray:

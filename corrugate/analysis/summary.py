@@ -170,7 +170,8 @@ def growth_info(path) -> dict:
 #: the per-rail entries of a growth file's summary
 GROWTH_RATE_KEYS = ("relative_growth_per_passage", "drift_m_per_passage", "linearity_relative_change",
                     "relative_growth_per_real_passage", "growth_dB_per_mgt", "mgt_to_double_or_halve",
-                    "verdict", "unresolved_because", "settled_start_m", "relative_growth_whole_interior")
+                    "verdict", "unresolved_because", "settled_start_m", "settled_window_m",
+                    "relative_growth_whole_interior")
 
 
 def _listed(values):
@@ -227,6 +228,7 @@ def _growth_rates_summary(path, ds) -> dict:
             "verdict": verdicts(ds["relative_growth_per_passage"].values, reasons),
             "unresolved_because": np.frompyfunc(reason_names, 1, 1)(reasons).tolist(),
             "settled_start_m": listed(ds["settled_start_m"].values) if "settled_start_m" in ds else None,
+            "settled_window_m": listed(ds["settled_window_m"].values) if "settled_window_m" in ds else None,
             "relative_growth_whole_interior": (listed(growth_of(ds["ratio_whole_interior_real"].values + 1j *
                                                                 ds["ratio_whole_interior_imag"].values))
                                                if "ratio_whole_interior_real" in ds else None)}

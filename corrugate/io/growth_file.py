@@ -10,7 +10,8 @@ computed (its points are NaN). Reading a file needs no solver and no check of th
 
 What the map knows of each point (corrugate-growth-3): `unresolved_reasons`, a code per point whose bits
 (UNRESOLVED_REASONS) name the checks it failed (0: resolved, NOT_JUDGED = -1: not judged), the checks run
-(`checks`, JSON list), `settled_start_m` (where the settled part of the rail begins) and the whole-interior
+(`checks`, JSON list), `settled_start_m` (where the settled part of the rail begins), `settled_window_m` (the
+length of the windows it was sought in: whole sleeper pitches or whole wavelengths) and the whole-interior
 ratio of the earlier estimator (`ratio_whole_interior_real`, `_imag`); for both rails of a wheelset the
 transfer matrix H_ij (`transfer_real`, `_imag`: dims wheel i, probe_rail j) and its modes (`mode` dimension:
 `mode_ratio_real`, `_imag`, `mode_growth_per_passage`, `mode_vector_real`, `_imag` and `mode_rail_share`

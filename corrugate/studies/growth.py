@@ -333,6 +333,7 @@ class GrowthMap:
     checks: tuple = ()                # the checks run (CHECKS); none: every point not judged
     unresolved_reasons: Optional[np.ndarray] = None  # per point (io.growth_file.UNRESOLVED_REASONS); None: not judged
     settled_start_m: Optional[np.ndarray] = None     # where the settled part begins (NaN: none)
+    settled_window_m: Optional[np.ndarray] = None    # the length of the windows the settled part was sought in
     ratio_whole_interior: Optional[np.ndarray] = None  # H of the whole interior (the earlier estimator)
     transfer: Optional[np.ndarray] = None            # two rails: H_ij (wheel i, probe rail j, speed, wavelength)
     mode_unresolved_reasons: Optional[np.ndarray] = None  # two rails: per mode (mode, speed, wavelength)
@@ -422,6 +423,8 @@ class GrowthMap:
                "checks": list(self.checks), "settled_tolerance": SETTLED_TOLERANCE,
                "settled_start_m": _json_values(self.settled_start_m if self.settled_start_m is not None
                                                else np.full(growth.shape, math.nan)),
+               "settled_window_m": _json_values(self.settled_window_m if self.settled_window_m is not None
+                                                else np.full(growth.shape, math.nan)),
                "relative_growth_whole_interior": _json_values(growth_of(self.ratio_whole_interior)
                                                               if self.ratio_whole_interior is not None
                                                               else np.full(growth.shape, math.nan)),
@@ -502,6 +505,7 @@ def map_of_passages(scenario, tasks: list[Task], results: list[dict], speeds_m_p
     fields = ("ratio", "half", "whole", "short", "fine")
     est = {name: np.full(shape, NAN) for name in fields}
     start = np.full(shape, math.nan)
+    window = np.full(shape, math.nan)
     settled = np.zeros(shape, dtype=bool)
     half_settled = np.zeros(shape, dtype=bool)
     matrix = {name: np.full((rails, rails) + shape[1:], NAN) for name in ("ratio", "short", "fine")}
@@ -543,6 +547,7 @@ def map_of_passages(scenario, tasks: list[Task], results: list[dict], speeds_m_p
                 settled[w, i, j] = np.isfinite(fit.ratio)  # else the whole interior's rate, marked not settled
                 est["ratio"][w, i, j] = fit.ratio if settled[w, i, j] else fit.whole_interior_ratio
                 est["whole"][w, i, j], start[w, i, j] = fit.whole_interior_ratio, fit.start_m
+                window[w, i, j] = fit.window_m
                 est["short"][w, i, j] = short.ratio
                 if "amplitude" in checks:
                     half, _ = response(passages[(v, probe, 0.5 * probe_amplitude_m, None, False)], ref, w, w,
@@ -587,9 +592,11 @@ def map_of_passages(scenario, tasks: list[Task], results: list[dict], speeds_m_p
               "axles": scenario.vehicle.axles, "probe_groups": tuple(groups) if probes_per_passage > 1 else ()}
     if rails == 1:
         return GrowthMap(speeds, wavelengths, est["ratio"][0], est["half"][0], **common,
-                         unresolved_reasons=reasons[0], settled_start_m=start[0], ratio_whole_interior=est["whole"][0])
+                         unresolved_reasons=reasons[0], settled_start_m=start[0], settled_window_m=window[0],
+                         ratio_whole_interior=est["whole"][0])
     growth = GrowthMap(speeds, wavelengths, est["ratio"], est["half"], wheels=wheels, **common,
-                       unresolved_reasons=reasons, settled_start_m=start, ratio_whole_interior=est["whole"],
+                       unresolved_reasons=reasons, settled_start_m=start, settled_window_m=window,
+                       ratio_whole_interior=est["whole"],
                        transfer=matrix["ratio"], transfer_bound=cross_bound["ratio"])
     values, _ = growth.modes
     others = {name: GrowthMap(speeds, wavelengths, est[name], est[name], 0.0, 0.0, transfer=matrix[name],
@@ -721,6 +728,10 @@ def _optional(dims, growth: GrowthMap) -> dict:
     out = {}
     if growth.settled_start_m is not None:
         out["settled_start_m"] = (dims, growth.settled_start_m, {"units": "m", "long_name": "start of the settled part"})
+    if growth.settled_window_m is not None:
+        out["settled_window_m"] = (dims, growth.settled_window_m, {
+            "units": "m", "long_name": "length of the windows the settled part was sought in (whole sleeper pitches "
+                                       "where the interior holds two, else whole wavelengths)"})
     if growth.ratio_whole_interior is not None:
         out["ratio_whole_interior_real"] = (dims, growth.ratio_whole_interior.real, {"units": "1"})
         out["ratio_whole_interior_imag"] = (dims, growth.ratio_whole_interior.imag, {"units": "1"})
