@@ -188,8 +188,14 @@ def _finite(values) -> list:
     return np.where(np.isfinite(values), values, None).tolist()
 
 
+#: the interval of a point that is not a bounded mode
+NO_BOUNDS = (math.nan, math.nan)
+
+
 def points(entry: dict):
-    """(label, speed index, wavelength index, rates) of an entry: per rail and per mode."""
+    """(label, speed index, wavelength index, rates) of an entry: per rail and per mode; a mode whose eigenvalues
+    are not formed but bounded (the rails hardly couple: `mode_growth_bounds_per_passage`) has the growth NaN and
+    its interval [low, high] last (NaN, NaN for every other point)."""
     s = entry["summary"]
     growth = np.asarray(s["relative_growth_per_passage"], dtype=float)
     half = entry["growth_half_probe"]
@@ -201,25 +207,28 @@ def points(entry: dict):
     for r in range(growth.shape[0]):
         label = f"rail {r + 1}" if "wheel" in s else "rail"
         for i, j in np.ndindex(*growth.shape[1:]):
-            yield label, i, j, growth[r, i, j], half[r, i, j], verdict[r, i, j], start[r, i, j]
+            yield label, i, j, growth[r, i, j], half[r, i, j], verdict[r, i, j], start[r, i, j], NO_BOUNDS
     if "mode_growth_per_passage" in s:
         modes = np.asarray(s["mode_growth_per_passage"], dtype=float)
         share = np.asarray(s["mode_rail_share"], dtype=float)  # (mode, wheel, speed, wavelength)
         mode_verdict = np.asarray(s["mode_verdict"], dtype=object)
+        bounds = np.asarray(s.get("mode_growth_bounds_per_passage", np.full((2, 2) + modes.shape[1:], np.nan)),
+                            dtype=float)  # (mode, [low, high], speed, wavelength); absent in ladders stored before
         for k in range(modes.shape[0]):
             for i, j in np.ndindex(*modes.shape[1:]):
                 yield (f"mode {k + 1} ({share[k, 0, i, j]:.2f} on rail 1)", i, j, modes[k, i, j], math.nan,
-                       mode_verdict[k, i, j], math.nan)
+                       mode_verdict[k, i, j], math.nan, tuple(bounds[k, :, i, j]))
 
 
 def table_lines(entry: dict) -> list[str]:
     """Markdown rows: grid, length, speed, wavelength, what, growth at b0, at b0 / 2, settled start, verdict."""
     s = entry["summary"]
     lines = []
-    for label, i, j, g, h, verdict, start in points(entry):
+    for label, i, j, g, h, verdict, start, (low, high) in points(entry):
+        rate = f"[{low:+.3g}, {high:+.3g}]" if not math.isfinite(g) and math.isfinite(low) else f"{g:+.3g}"
         lines.append(f"| {entry['grid_mm']} mm ({entry['elements_x']} x {entry['elements_y']}) | "
                      f"{entry['analysed_length_m']:g} m{_run_in(entry)} | {3.6 * s['speed_m_per_s'][i]:.4g} km/h | "
-                     f"{1e3 * s['wavelength_m'][j]:.1f} mm | {label} | {g:+.3g} | "
+                     f"{1e3 * s['wavelength_m'][j]:.1f} mm | {label} | {rate} | "
                      f"{'' if not math.isfinite(h) else f'{h:+.3g}'} | "
                      f"{'' if not math.isfinite(start) else f'{start:.2f} m'} | {verdict} | {entry['wall_s']:g} s |")
     return lines
@@ -234,14 +243,16 @@ def _run_in(entry: dict) -> str:
 def ladder_verdict(entries: list[dict]) -> list[str]:
     """Per point (rail or mode, speed, wavelength): grows / levels if every grid, length and amplitude gives
     that sign on a settled part of the rail, else unresolved, with the range of the settled values and the
-    count of those without a settled part (a rail's whole-interior rate, a mode's NaN)."""
+    count of those without a settled part (a rail's whole-interior rate, a mode's NaN). A bounded mode counts with
+    both ends of its interval (so it decides a sign only where the whole interval has it)."""
     values: dict = {}
     for entry in entries:
-        for label, i, j, g, h, verdict, start in points(entry):
-            settled = math.isfinite(g) and (label.startswith("mode") or math.isfinite(start))
+        for label, i, j, g, h, verdict, start, (low, high) in points(entry):
+            bounded = not math.isfinite(g) and math.isfinite(low) and math.isfinite(high)
+            settled = bounded or (math.isfinite(g) and (label.startswith("mode") or math.isfinite(start)))
             rates, unsettled = values.setdefault((label.split(" (")[0], i, j), ([], [0]))
             if settled:
-                rates.extend(v for v in (g, h) if math.isfinite(v))
+                rates.extend(v for v in ((low, high) if bounded else (g, h)) if math.isfinite(v))
             else:
                 unsettled[0] += 1
     out = []
