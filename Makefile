@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: help venv demo lint test test-long test-fast bench clean paper paper-data sec3.3 sec3.4 sec4.1 sec4.2 sec4.3 docs-figures check-wear-scale \
 	boundary-readings boundary-data dipped-weld receptance both-rails free-wheelset-sec41 free-wheelset-sec42 \
-	free-wheelset-dip growth growth-free-wheelset growth-free-wheelset-check growth-free-wheelset-tangent site converged-growth converged-curve-map bogie-tangent-map growth-claims
+	free-wheelset-dip growth growth-free-wheelset growth-free-wheelset-check growth-free-wheelset-tangent site converged-growth converged-curve-map bogie-tangent-map bogie-tangent-map-2m growth-claims
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -436,6 +436,17 @@ $(BOGIE)/wheelset_%.h5: configs/bogie/tangent_motor_wheelset_%.yaml $(SOURCES) |
 	$(BIN)/corrugate growth $< $(BOGIE_GRID) --checks length --workers 1 --no-progress --overwrite -o $@
 $(BOGIE)/second_wheelset_%.json: $(BOGIE)/%.h5 $(BOGIE)/wheelset_%.h5
 	$(BIN)/python -m paper.bogie_tangent --second-wheelset $^ --json $@
+# the Timoshenko bogie's map on 2.0 m of analysed rail (configs/bogie/tangent_motor_bogie_timoshenko_2m.yaml), where
+# the growth estimator fits over whole sleeper pitches and the map resolves (docs/growth.md, "The map on 2.0 m"):
+# 3 speeds x 8 wavelengths, 75 bogie passages on one worker, about 30 min of one core
+BOGIE_2M_GRID := --speeds-kmh 80:160:3 --wavelengths 0.01:0.3:8:log
+$(BOGIE)/timoshenko_2m.h5: configs/bogie/tangent_motor_bogie_timoshenko_2m.yaml $(SOURCES) | $(BIN)/corrugate $(BOGIE)
+	$(BIN)/corrugate growth $< $(BOGIE_2M_GRID) --checks length --workers 1 --no-progress --overwrite -o $@
+$(BOGIE)/timoshenko_2m.png: $(BOGIE)/timoshenko_2m.h5
+	$(BIN)/corrugate plot $< growth --wheel 1 -o $@
+.PHONY: bogie-tangent-map-2m
+bogie-tangent-map-2m: $(BOGIE)/timoshenko_2m.png ## the driven bogie's Timoshenko map on 2.0 m of rail (pitch windows), figure and table
+	$(BIN)/corrugate info $(BOGIE)/timoshenko_2m.h5
 .PHONY: bogie-tangent-map
 bogie-tangent-map: $(BOGIE)/bogie_tangent.png $(BOGIE_GRID_CHECK) $(BOGIE)/second_wheelset_timoshenko.json $(BOGIE)/second_wheelset_euler.json ## tangent track, driven motor bogie: Timoshenko and Euler growth maps, figure, grid check, the second wheelset's effect
 	cat $(BOGIE)/bogie_tangent.json
