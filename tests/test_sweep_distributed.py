@@ -47,7 +47,7 @@ def cluster(tmp_path):
         for _ in range(2):
             processes.append(subprocess.Popen(
                 [str(BIN / "dask"), "worker", "--scheduler-file", str(scheduler_file), "--nthreads", "1",
-                 "--nworkers", "1", "--no-dashboard"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+                 "--nworkers", "1", "--no-nanny", "--no-dashboard"], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         address = json.loads(scheduler_file.read_text())["address"]
         from distributed import Client
 
@@ -56,13 +56,12 @@ def cluster(tmp_path):
             workers = set(client.scheduler_info()["workers"])
         yield address, workers
     finally:
-        for p in reversed(processes):
-            p.terminate()
+        # the test is over: nothing of the cluster's is kept, so its processes are killed, not asked to close
+        # (a graceful close waits out the workers' own timeouts, about 8 s)
         for p in processes:
-            try:
-                p.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                p.kill()
+            p.kill()
+        for p in processes:
+            p.wait(timeout=20)
 
 
 @pytest.mark.slow
