@@ -51,7 +51,7 @@ def _run(scenario, out, *extra):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("value", [np.nan, np.inf, 1e9])
+@pytest.mark.parametrize("value", [pytest.param(np.nan, marks=pytest.mark.long), np.inf, 1e9])  # nan: the non-finite path inf takes (make test-long)
 def test_a_diverged_load_stops_the_run_at_its_passage_and_position_and_resume_completes_it(tmp_path, monkeypatch,
                                                                                            value):
     scenario = tmp_path / "rig.yaml"

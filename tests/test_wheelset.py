@@ -259,7 +259,7 @@ def roll(n, steps, drive, settle, friction=FRICTION, on_steady_rolling=False):
     return grid, gap, motion, creepage, slopes
 
 
-@pytest.mark.parametrize("drive", [0.0, 4e3, -4e3])
+@pytest.mark.parametrize("drive", [0.0, 4e3, pytest.param(-4e3, marks=pytest.mark.long)])  # braking: the sign of traction's path (make test-long)
 def test_free_wheelset_torque_balance_and_steady_creep_forces(drive):
     """The free wheelset on the real contact (21 x 21, Eq. 2, the paper's loads, smooth rail), started from
     its settled rotation, 300 steps: over the second half, r1 Fx1 + r2 Fx2 = T in the mean within 1 % of the

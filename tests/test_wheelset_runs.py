@@ -32,7 +32,7 @@ def free_scenario(drive=0.0, length=0.08, passages=1, friction=0.3, **wheelset):
     })
 
 
-@pytest.mark.parametrize("drive, friction", [(0.0, 0.3), (4000.0, 0.3), (-4000.0, 0.3),
+@pytest.mark.parametrize("drive, friction", [(0.0, 0.3), (4000.0, 0.3), pytest.param(-4000.0, 0.3, marks=pytest.mark.long),  # braking: make test-long
                                               pytest.param(0.0, FALLING, marks=pytest.mark.long)])  # falling: make test-long (budget)
 def test_free_wheelset_run_balances_the_torque_and_matches_steady_contact(tmp_path, drive, friction):
     """A passage of the free wheelset on both smooth rails (both creepage terms, the track model under each
