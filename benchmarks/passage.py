@@ -2,7 +2,7 @@
 track, 81.92 mm initial corrugation, 21 x 21 contact grid of 0.8 mm) with the `fast` contact solver.
 
 Run:  .venv/bin/python benchmarks/passage.py [--roughness] [--profile] [--wheelset one|both|free] [--friction LAW]
-      [--rail timoshenko] [--axles 2] [--grid converged [--length-m L]]
+      [--rail timoshenko] [--axles 2] [--grid converged [--length-m L] [--halving] [--coarser]]
 The last line is `s_per_passage=<x> steps=<n>` (target: at most 3 s here); with `--wheelset both` both
 wheels of the wheelset run the passage, each on its rail with its Eq. (2) creepages (prescribed), and the
 last line is `s_per_passage=<x> steps=<n> wheels=2` after the times of wheel 1 alone and wheel 2 alone
@@ -33,9 +33,14 @@ CPU time of two each (CPU time of the process: the machine is shared, and the pa
 `--length-m L` analyses L m instead of 2 m (the run-in stays 1 m); `--pair-path fft` solves the pair's fine
 grid (42 x 21) on the FFT path instead of the dense one that runner/converged_run.py gives it; `--halving`
 also runs the next pair (both grids halved) and prints the change of the mean wear and of the peak-to-trough
-depth after the passage against the pair's (the convergence criterion: < 2 %). The last line is
+depth after the passage against the pair's (the convergence criterion: < 2 %) and of the wear's component at
+the corrugation's wavelength (`wear_component_change`, the complex difference over the pair's modulus: what
+growth rates follow); `--coarser` runs the pair one doubling coarser than the paper's element where Carter's
+rule allows it (1.6 / 0.8 mm here, the rail on the 0.8 mm cells; a measurement, not the pick of a scenario:
+docs/contact.md, Converged passages). The last line is
 `converged_s_per_passage=<x> paper_s_per_passage=<y> ratio=<x/y> length_m=<L>`, after a line with the pair,
-the CPU time of its coarse and fine passage, both power ratios and mean wears.
+the CPU time of its coarse and fine passage, both power ratios and mean wears, and one with the wear's
+component at 81.92 mm on the centre line on the paper's grid and on the pair (modulus@phase).
 With --friction LAW (a law of benchmarks/contact.py's FRICTION_LAWS) the passage runs with that law and with
 Coulomb 0.3 instead of the reference path, alternately, the faster of two each; the last line is then
 `s_per_passage=<law> coulomb_s_per_passage=<coulomb> ratio=<law/coulomb> steps=<n>`, after a line with
@@ -63,9 +68,15 @@ from corrugate.runner.axles import rail_loads, run_axles_passage
 from corrugate.runner.converged_run import ConvergedSimulation
 from corrugate.runner.passage import passage_loads, run_passage, run_wheelset_passage
 from corrugate.runner.simulation import Simulation
+from corrugate.analysis.growth_estimate import wavelength_component
+from corrugate.physics.rail_grid import centre_line, interior_slice
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from contact import FRICTION_LAWS  # noqa: E402  (benchmarks/contact.py, the same laws)
+
+
+#: the corrugation's wavelength of the paper's Sec. 4.1 rail [m]
+WAVELENGTH_M = 0.08192
 
 
 def profile(setup, surface, speed) -> None:
@@ -79,7 +90,7 @@ def profile(setup, surface, speed) -> None:
 
 def benchmark_scenario(roughness: bool, rails: str = "one"):
     irregularity = ({"kind": "roughness", "peak_to_valley_m": 0.005e-3, "seed": 1} if roughness
-                    else {"kind": "periodic", "wavelength_m": 0.08192})
+                    else {"kind": "periodic", "wavelength_m": WAVELENGTH_M})
     return scenario_from_dict({
         "name": "benchmark",
         "rail": {"analysed_length_m": 2.0, "run_in_length_m": 1.0},
@@ -213,14 +224,25 @@ def two_axles(roughness: bool) -> None:
           f"mean_wear_nm_one={wear['one'][0]:.4f} mean_wear_nm_two={'/'.join(f'{w:.4f}' for w in wear['two'])}")
     print(f"s_per_passage={best['two']:.3f} ratio={best['two'] / best['one']:.2f} "
           f"steps={results['two'][0].load_N.size} wheels=2")
-def converged_grid(length_m: float, pair_path: str = "dense", halving: bool = False) -> None:
+def wear_component(record, simulation, paper) -> complex:
+    """The passage's wear on the centre line at the corrugation's wavelength (growth_estimate.wavelength_component,
+    the complex amplitude [m]), over the paper's interior cells (a rail on finer cells averaged onto them)."""
+    wear = centre_line(record.wear_depth_m[0])
+    while wear.size >= 2 * paper.x_m.size:
+        wear = wear[:2 * (wear.size // 2)].reshape(-1, 2).mean(axis=1)
+    # 23 cells of 0.8 mm (18.4 mm) cut at each end: more than any pair's patch here (at most 17.6 mm) wears less
+    sl = interior_slice(paper.x_m.size, paper.setup.grid.nx + 3)
+    return wavelength_component(wear[:paper.x_m.size][sl], paper.x_m[sl], WAVELENGTH_M)
+
+
+def converged_grid(length_m: float, pair_path: str = "dense", halving: bool = False, coarser: int = 0) -> None:
     """The paper's passage on contact.grid: converged against the paper's grid, alternately, the less CPU
     time of two each; the pair's coarse and fine passages timed within the converged one."""
     data = benchmark_scenario(False).canonical()
     data["rail"]["analysed_length_m"] = length_m
     paper = Simulation(scenario_from_dict(data))
     data["contact"]["grid"] = "converged"
-    converged = ConvergedSimulation(scenario_from_dict(data), dense_pair=pair_path == "dense")
+    converged = ConvergedSimulation(scenario_from_dict(data), dense_pair=pair_path == "dense", coarser_steps=coarser)
     parts = {"coarse": [], "fine": []}
 
     def timed(simulation, name):
@@ -252,16 +274,25 @@ def converged_grid(length_m: float, pair_path: str = "dense", halving: bool = Fa
           f"fine_s={min(parts['fine']):.3f} power_ratio_paper={records['paper'].metrics['power_ratio'][0]:.4f} "
           f"power_ratio_converged={records['converged'].metrics['power_ratio'][0]:.4f} mean_wear_nm_paper="
           f"{wear['paper']:.4f} mean_wear_nm_converged={wear['converged']:.4f} steps={paper.n_steps} "
-          f"fine_solver={type(converged.fine.setup.wheels[0].solver).__name__}")
+          f"fine_solver={type(converged.fine.setup.wheels[0].solver).__name__} rail_cells="
+          f"{'fine' if converged.surface_on_fine else 'coarse'}")
+    component = {name: wear_component(records[name], simulation, paper)
+                 for name, simulation in (("paper", paper), ("converged", converged))}
+    print(" ".join(f"wear_component_nm_{name}={1e9 * abs(c):.5f}@{np.angle(c):+.4f}rad" for name, c in component.items())
+          + f" (the wear's centre line at {1e3 * WAVELENGTH_M:g} mm)")
     if halving:  # the next pair (both grids halved) against this one: the convergence criterion (< 2 %)
         halved = ConvergedSimulation(scenario_from_dict(data), dense_pair=pair_path == "dense",
-                                     halvings=1)
-        other = next(halved.passages()).metrics
+                                     halvings=1, coarser_steps=coarser)
+        record = next(halved.passages())
+        other = record.metrics
         h = halved.choice
+        c = wear_component(record, halved, paper)
         print(f"halved_pair={h.coarse.nx}x{h.coarse.ny}/{1e3 * h.coarse.dx:g}mm+{h.fine.nx}x{h.fine.ny}/"
               f"{1e3 * h.fine.dx:g}mm mean_wear_nm={1e9 * other['mean_wear_m'][0]:.4f} power_ratio="
               f"{other['power_ratio'][0]:.4f} mean_wear_change={other['mean_wear_m'][0] / records['converged'].metrics['mean_wear_m'][0] - 1:+.4f} "
-              f"peak_to_trough_change={other['peak_to_trough_m'][0] / records['converged'].metrics['peak_to_trough_m'][0] - 1:+.4f}")
+              f"peak_to_trough_change={other['peak_to_trough_m'][0] / records['converged'].metrics['peak_to_trough_m'][0] - 1:+.4f} "
+              f"wear_component_nm={1e9 * abs(c):.5f}@{np.angle(c):+.4f}rad "
+              f"wear_component_change={abs(c - component['converged']) / abs(component['converged']):.4f} (complex)")
     print(f"converged_s_per_passage={best['converged']:.3f} paper_s_per_passage={best['paper']:.3f} "
           f"ratio={best['converged'] / best['paper']:.1f} length_m={length_m:g}")
 
@@ -334,6 +365,9 @@ if __name__ == "__main__":
                              "runner/converged_run.py) or on make_solver's choice (FFT above 841 elements)")
     parser.add_argument("--halving", action="store_true",
                         help="with --grid converged: also run the next pair (both grids halved) and print the change")
+    parser.add_argument("--coarser", action="store_true",
+                        help="with --grid converged: the pair's coarse grid one doubling coarser than the paper's "
+                             "element where Carter's rule allows it (1.6 / 0.8 mm here; a measurement, not the pick)")
     options = parser.parse_args()
     if options.axles == 2 and (options.friction is not None or options.wheelset != "one" or options.profile
                                or options.rail != "euler" or options.grid != "explicit"):
@@ -344,10 +378,10 @@ if __name__ == "__main__":
             parser.error("--grid converged times one wheel on the paper's rail: leave the other options out")
         if not options.length_m > 0.0:
             parser.error("--length-m must be positive")
-        converged_grid(options.length_m, options.pair_path, options.halving)
+        converged_grid(options.length_m, options.pair_path, options.halving, 1 if options.coarser else 0)
         sys.exit(0)
-    if options.length_m != 2.0:
-        parser.error("--length-m goes with --grid converged")
+    if options.length_m != 2.0 or options.coarser or options.halving:
+        parser.error("--length-m, --halving and --coarser go with --grid converged")
     if options.rail == "timoshenko" and (options.friction is not None or options.wheelset != "one" or options.profile):
         parser.error("--rail timoshenko times one wheel with Coulomb friction: leave --friction, --wheelset and --profile out")
     if options.friction is not None and options.wheelset != "one":

@@ -46,6 +46,28 @@ def test_element_length_halves_the_paper_element_until_the_slip_zone_is_resolved
     assert ConvergedGrid.extrapolated_ratio(0.786, 0.888) == pytest.approx((0.990, 0.010))
 
 
+def test_a_pair_may_go_one_doubling_coarser_where_carters_rule_allows_it():
+    """With coarser_steps = 1 (a measurement, not the pick of a scenario: docs/contact.md, Converged passages)
+    the coarse element may be twice the scenario's where w / dx >= 5 still holds: 1.6 mm for the paper's
+    curve contact (w = 9.3 mm, 5.8 elements), over the whole coarse elements that cover the patch (11 x 1.6
+    = 17.6 mm >= 21 x 0.8), the fine one the scenario's 0.8 mm over the same patch (22 elements), rows
+    kept; not for w = 7.5 mm (80 % of f Fn on tangent track: 4.7 elements of 1.6 mm), and never coarser than
+    one doubling (w = 30 mm). Without it the curve contact keeps 0.8 / 0.4 mm."""
+    assert element_length(9.3e-3, 0.8e-3, coarser_steps=1) == pytest.approx(1.6e-3)
+    assert element_length(7.5e-3, 0.8e-3, coarser_steps=1) == pytest.approx(0.8e-3)
+    assert element_length(30e-3, 0.8e-3, coarser_steps=1) == pytest.approx(1.6e-3)
+    assert element_length(9.3e-3, 0.8e-3) == pytest.approx(0.8e-3)
+    # the curve contact's pick: Fn, |F| = 0.9006 f Fn and the half-length 6.8 mm of its steady rolling (pair_choice)
+    fn, fraction, half = 102756.1, 0.9006, 6.8e-3
+    assert carter_slip_length(half, fraction) == pytest.approx(9.31e-3, abs=0.01e-3)
+    choice = converged_grid(PAPER_GRID, fn, fraction * 0.3 * fn, 0.3, half, coarser_steps=1)
+    assert (choice.coarse, choice.fine) == (ContactGrid(11, 21, 1.6e-3, 0.8e-3), ContactGrid(22, 21, 0.8e-3, 0.8e-3))
+    default = converged_grid(PAPER_GRID, fn, fraction * 0.3 * fn, 0.3, half)
+    assert (default.coarse, default.fine) == (PAPER_GRID, ContactGrid(42, 21, 0.4e-3, 0.8e-3))
+    at_80 = converged_grid(PAPER_GRID, fn, 0.80 * 0.3 * fn, 0.3, half, coarser_steps=1)
+    assert (at_80.coarse.dx, at_80.fine.dx) == pytest.approx((0.8e-3, 0.4e-3))
+
+
 @pytest.mark.slow
 @pytest.mark.long  # in make test-long: make test's budget (README); the tangent pair's criteria are test_contact_energy_account.py's
 def test_curve_like_adhesion_pair_meets_the_criteria():

@@ -16,14 +16,15 @@ import pytest
 from typer.testing import CliRunner
 
 from corrugate.cli.app import app
+from corrugate.cli.report import format_converged
 from corrugate.io.results import open_results
 from corrugate.physics.contact import ContactGrid, Material
-from corrugate.physics.contact.converged import converged_steady
+from corrugate.physics.contact.converged import converged_steady, lateral_profile, steady_on
 from corrugate.physics.contact.grid import Creepage
 from corrugate.physics.contact.grid_choice import SHORTFALL_PER_ELEMENT, SLIP_ELEMENTS, TARGET_RATIO
 from corrugate.physics.rail_grid import interior_slice
 from corrugate.physics.wear import depth_per_work
-from corrugate.runner.converged_run import ConvergedSimulation
+from corrugate.runner.converged_run import ConvergedSimulation, extrapolated_wear_on_fine
 from corrugate.scenario import paper
 from corrugate.scenario.loading import scenario_from_dict
 from cli_checks import one_line_error
@@ -115,12 +116,64 @@ def test_the_results_file_and_info_record_the_pair(tmp_path):
     grid = json.loads(r.attrs["contact_grid"])
     assert grid["choice"] == "converged" and "Richardson" in grid["method"]
     assert (grid["coarse"]["element_length_m"], grid["fine"]["element_length_m"]) == pytest.approx((0.8e-3, 0.4e-3))
+    assert grid["surface_cells"] == "coarse" and grid["surface_cell_length_m"] == pytest.approx(0.8e-3)
     info = CliRunner().invoke(app, ["info", str(out), "--json"])
     assert info.exit_code == 0, info.stderr
     summary = json.loads(info.stdout)
     assert summary["contact_grid"]["fine"]["elements_x"] == 42
     assert summary["contact_energy"]["warning"] is None
     assert summary["contact_energy"]["wheels"][0]["power_ratio"] >= TARGET_RATIO
+
+
+#: 0.87 of f Fn on the tangent contact (w = 8.7 mm): 5.4 elements of 1.6 mm, so a pair one doubling coarser
+#: than the paper's element (coarser_steps = 1) is 1.6 / 0.8 mm
+XI_COARSER = -3.0e-3
+
+
+def test_a_pair_coarser_than_the_scenario_keeps_the_rail_on_its_cells_and_extrapolates_the_steady_wear():
+    """coarser_steps = 1 (a measurement, not a scenario's pick: docs/contact.md): the pair is 11 x 21 of 1.6 mm
+    and 22 x 21 of 0.8 mm, the rail stays on the scenario's 0.8 mm cells (x and the record the fine
+    passage's, `contact_grid` saying so), the coarse passage rolls over it averaged onto its cells. On a
+    smooth rail at constant load and creepage each interior cell's wear is Cw / rho times 2 p(0.8) - p(1.6)
+    of the steady lateral profiles p solved on both grids by converged.steady_on (the solver's steady fixed
+    point, not the passages' transient steps), to 1e-5 of the largest row as above (the Gauss-Seidel
+    tolerance times the extrapolation's factor 3; measured 2.1e-7); the extrapolated power ratio is above
+    TARGET_RATIO and within (SHORTFALL_PER_ELEMENT dx / w)^2 of one (0.05 here; measured 0.9930, each grid
+    alone 0.814 / 0.899)."""
+    simulation = ConvergedSimulation(scenario_from_dict({**_data(0.048), "creepage": {
+        **_data()["creepage"], "longitudinal": XI_COARSER}}), coarser_steps=1)
+    coarse, fine = simulation.choice.coarse, simulation.choice.fine
+    assert (coarse, fine) == (ContactGrid(11, 21, 1.6e-3, 0.8e-3), ContactGrid(22, 21, 0.8e-3, 0.8e-3))
+    assert simulation.choice.slip_length_m / coarse.dx >= SLIP_ELEMENTS
+    attributes = simulation.grid_attributes()
+    assert attributes["surface_cells"] == "fine" and attributes["surface_cell_length_m"] == pytest.approx(0.8e-3)
+    line = format_converged({**json.loads(json.dumps(attributes)), "power_ratio_error": [0.007]})[0]
+    assert "11 x 21 of 1.6 mm and 22 x 21 of 0.8 mm" in line and "the rail on the fine grid's cells" in line
+    assert np.diff(simulation.x_m) == pytest.approx(np.full(simulation.x_m.size - 1, 0.8e-3))
+    record = next(simulation.passages())
+    assert record.wear_depth_m.shape[-1] == simulation.x_m.size == 60
+    args = (Material(paper.SHEAR_MODULUS_PA, paper.POISSON), paper.FRICTION, Creepage(XI_COARSER, 0.0, 0.0),
+            1.0 / (2.0 * paper.WHEEL_RADIUS_M), 1.0 / (2.0 * paper.RAIL_CROWN_RADIUS_M), paper.STATIC_WHEEL_LOAD_N,
+            SPEED)
+    profiles = [lateral_profile(steady_on(g, *args)[0]) for g in (coarse, fine)]
+    expected = (2.0 * profiles[1] - profiles[0]) * depth_per_work(1e-9, 7.8e3, 1.0)
+    wear = record.wear_depth_m[0][:, interior_slice(record.wear_depth_m.shape[-1], fine.nx)]
+    assert np.abs(wear - expected[:, None]).max() <= 1e-5 * np.abs(expected).max()
+    ratio = float(record.metrics["power_ratio"][0])
+    assert ratio >= TARGET_RATIO
+    assert abs(1.0 - ratio) <= (SHORTFALL_PER_ELEMENT * coarse.dx / simulation.choice.slip_length_m) ** 2
+
+
+def test_the_wear_on_the_fine_cells_is_richardsons_per_coarse_cell_with_the_fine_distribution():
+    """extrapolated_wear_on_fine: over each coarse cell (two fine ones) its mean is 2 w_fine - w_coarse (what
+    both grids give there, by hand below), and within it the difference of its two fine cells is the fine
+    passage's own (not doubled). Exact to rounding (1e-15 of the values)."""
+    rng = np.random.default_rng(3)
+    coarse, fine = rng.uniform(1.0, 2.0, (1, 3, 4)), rng.uniform(1.0, 2.0, (1, 3, 8))
+    wear = extrapolated_wear_on_fine(coarse, fine)
+    means = 0.5 * (wear[..., 0::2] + wear[..., 1::2])
+    assert np.abs(means - (2.0 * 0.5 * (fine[..., 0::2] + fine[..., 1::2]) - coarse)).max() <= 1e-15 * 4
+    assert np.abs((wear[..., 1::2] - wear[..., 0::2]) - (fine[..., 1::2] - fine[..., 0::2])).max() <= 1e-15 * 4
 
 
 @pytest.mark.parametrize("changes, words", [

@@ -89,8 +89,11 @@ def format_converged(grid) -> list[str]:
     errors = ", ".join("-" if e is None else f"{e:.2g}" for e in grid["power_ratio_error"])
     picked = grid.get("picked_from")  # files written before the pick was recorded have none
     basis = "" if picked is None else f" of the {picked['rolling']}"
+    # the rail on the fine grid's cells (a coarse grid coarser than the scenario's element): said; on the coarse
+    # grid's (every pick of a scenario, and files written before it was recorded): left unsaid, as before
+    cells = "; the rail on the fine grid's cells" if grid.get("surface_cells") == "fine" else ""
     return [f"contact grid converged: {one(grid['coarse'])} and {one(grid['fine'])} (slip zone "
-            f"{1e3 * grid['slip_length_m']:.3g} mm{basis}); wear, works and power ratio by "
+            f"{1e3 * grid['slip_length_m']:.3g} mm{basis}{cells}); wear, works and power ratio by "
             f"{grid['method'].split(':')[0]}, "
             f"error estimate |1 - power ratio| {errors}"]
 

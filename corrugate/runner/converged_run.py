@@ -26,6 +26,13 @@ wear the passage leaves on each coarse cell is Richardson's 2 w_fine - w_coarse,
 frictional and creep work likewise, and the power ratio is the ratio of the extrapolated works, whose
 distance from one (its continuum value) is the error estimate. Loads, creep forces, creepages, the
 wheelset's motion and spectra are the coarse passage's.
+
+A pair whose coarse element is coarser than the scenario's (pick_pair's coarser_steps, a measurement that the
+pick of a scenario does not make: docs/contact.md, Converged passages) keeps the rail on the fine grid's
+cells instead, so that the results file's x and the surface stay at the scenario's resolution: the coarse
+passage runs over that surface averaged onto its cells (two fine cells each) and its track model at its own
+step, the record is the fine passage's (its x, loads, creep forces and spectra), and the wear is
+extrapolated_wear_on_fine's. `contact_grid` records which cells the rail lives on (`surface_cells`).
 """
 
 from __future__ import annotations
@@ -51,6 +58,11 @@ from corrugate.scenario.loading import load_scenario
 METHOD = ("Richardson extrapolation in dx: 2 Q(dx/2) - Q(dx) of the wear per coarse cell, the frictional and "
           "creep work; both passages over the rail surface on the coarse cells (the fine one over it repeated "
           "onto cells of dx/2)")
+#: the same where the coarse element is coarser than the scenario's and the rail lives on the fine cells
+METHOD_ON_FINE = ("Richardson extrapolation in dx: 2 Q(dx/2) - Q(dx) of the wear per coarse cell (laid onto the "
+                  "fine cells with the fine passage's distribution within each), the frictional and creep work; "
+                  "both passages over the rail surface on the fine cells (the coarse one over it averaged onto "
+                  "the coarse cells, two fine cells each)")
 
 
 def repeated_onto_fine(surface: np.ndarray) -> np.ndarray:
@@ -76,14 +88,16 @@ class ConvergedSimulation(Simulation):
     records), each passage also run on the fine grid and the wear, works and power ratio extrapolated.
     `coarse` and `fine` are the two explicit Simulations, `choice` the pair and what picked it, `basis` the
     steady rolling it was picked from (corrugate.runner.pair_choice.PairBasis);
-    `halvings` as pick_pair's, `dense_pair` False leaves the pair's grids on make_solver's path."""
+    `halvings` and `coarser_steps` as pick_pair's (the latter a measurement: a coarse grid coarser than the
+    scenario's element, the rail then on the fine grid's cells, module docstring), `dense_pair` False leaves the
+    pair's grids on make_solver's path."""
 
     def __init__(self, scenario, *, solver: Optional[str] = None, passages: Optional[int] = None,
-                 dense_pair: bool = True, halvings: int = 0):
+                 dense_pair: bool = True, halvings: int = 0, coarser_steps: int = 0):
         if isinstance(scenario, (str, Path)):
             scenario = load_scenario(scenario)
         scenario = with_run_options(scenario, solver=solver, passages=passages)
-        self.choice, self.basis = pick_pair(scenario, halvings)
+        self.choice, self.basis = pick_pair(scenario, halvings, coarser_steps)
         cell = self.choice.coarse.dx
         self.coarse = Simulation(explicit_scenario(scenario, self.choice.coarse, cell))
         # the fine grid spans the coarse one's patch over the same rail: the coarse grid's check of every
@@ -100,9 +114,12 @@ class ConvergedSimulation(Simulation):
                 self.fine.setup.run_in_steps != 2 * self.coarse.setup.run_in_steps:
             raise RuntimeError("the fine grid's rail is not twice the coarse one's cells and steps")
         self.scenario = scenario
+        # the rail lives on the fine grid's cells where the coarse element is coarser than the scenario's
+        self.surface_on_fine = self.choice.coarse.dx > scenario.contact.element_length_m * (1.0 + 1e-9)
+        owner = self.fine if self.surface_on_fine else self.coarse
         for name in ("wheels", "setup", "initial_surface_depth_m", "x_m", "y_m", "n_steps", "speeds_m_per_s",
                      "rolling_directions", "_directed"):
-            setattr(self, name, getattr(self.coarse, name))
+            setattr(self, name, getattr(owner, name))
 
     def grid_attributes(self) -> dict:
         """What a results file records of the pair (its `contact_grid`)."""
@@ -110,23 +127,27 @@ class ConvergedSimulation(Simulation):
 
         def grid(g):
             return {"elements_x": g.nx, "elements_y": g.ny, "element_length_m": g.dx, "element_width_m": g.dy}
-        return {"choice": "converged", "method": METHOD, "coarse": grid(c.coarse), "fine": grid(c.fine),
+        surface = "fine" if self.surface_on_fine else "coarse"
+        return {"choice": "converged", "method": METHOD_ON_FINE if self.surface_on_fine else METHOD,
+                "coarse": grid(c.coarse), "fine": grid(c.fine), "surface_cells": surface,
+                "surface_cell_length_m": getattr(c, surface).dx,
                 "slip_length_m": c.slip_length_m, "force_fraction": c.force_fraction,
                 "picked_from": self.basis.attributes(),
                 "error_estimate": "|1 - power_ratio| (the extrapolated ratio's distance from its continuum value)"}
 
     def _passage(self, k: int, surface: np.ndarray, on_step) -> PassageRecord:
-        n_coarse, n_fine = self.n_steps, self.fine.n_steps
+        n_coarse, n_fine, n = self.coarse.n_steps, self.fine.n_steps, self.n_steps
         total = n_coarse + n_fine
 
-        def part(offset):  # one progress bar over both passages, in the coarse passage's steps
+        def part(offset):  # one progress bar over both passages, in the steps of the passage the record is of
             if on_step is None:
                 return None
-            return lambda s, _n: on_step(min(n_coarse, round((offset + s) * n_coarse / total)), n_coarse)
-        coarse = self.coarse._passage(k, surface, part(0))
+            return lambda s, _n: on_step(min(n, round((offset + s) * n / total)), n)
+        on_fine = self.surface_on_fine
+        coarse = self.coarse._passage(k, averaged_onto_coarse(surface) if on_fine else surface, part(0))
         hand_over_start(self.coarse, self.fine)
-        fine = self.fine._passage(k, repeated_onto_fine(surface), part(n_coarse))
-        return extrapolated_record(coarse, fine, surface, self.setup.grid)
+        fine = self.fine._passage(k, surface if on_fine else repeated_onto_fine(surface), part(n_coarse))
+        return extrapolated_record(coarse, fine, surface, self.setup.grid, on_fine)
 
 
 def hand_over_start(coarse: Simulation, fine: Simulation) -> None:
@@ -147,10 +168,27 @@ def hand_over_start(coarse: Simulation, fine: Simulation) -> None:
             motion.settled_rate_changes.clear()
 
 
+def extrapolated_wear_on_fine(coarse_wear: np.ndarray, fine_wear: np.ndarray) -> np.ndarray:
+    """Richardson's wear on the fine cells (..., ny, 2 n) from the coarse (..., ny, n) and fine passage's:
+    w_fine + (mean of w_fine over the coarse cell - w_coarse), repeated onto the coarse cell's two fine ones.
+    Its mean over each coarse cell is 2 w_fine - w_coarse there (Richardson's value of what both grids give,
+    the wear per coarse cell); within the coarse cell the fine passage's own distribution stays (the coarse
+    grid does not resolve it, so its difference from the fine grid there is no first-order error to be
+    removed: 2 w_fine - w_coarse repeated would double it, and attenuate every wavelength's extrapolated
+    component by the coarse cells' repetition, sinc(pi dx_coarse / wavelength), in full instead of in the
+    correction only)."""
+    return fine_wear + repeated_onto_fine(averaged_onto_coarse(fine_wear) - coarse_wear)
+
+
 def extrapolated_record(coarse: PassageRecord, fine: PassageRecord, surface: np.ndarray,
-                        grid: ContactGrid) -> PassageRecord:
-    """The passage's record on the coarse cells with Richardson's wear, works and power ratio."""
-    wear = ConvergedGrid.extrapolate(coarse.wear_depth_m, averaged_onto_coarse(fine.wear_depth_m))
+                        grid: ContactGrid, on_fine: bool = False) -> PassageRecord:
+    """The passage's record with Richardson's wear, works and power ratio: on the coarse cells (the coarse
+    passage's record, `grid` the coarse grid), or with `on_fine` on the fine cells (the fine passage's record,
+    `grid` the fine grid; extrapolated_wear_on_fine)."""
+    if on_fine:
+        wear, base = extrapolated_wear_on_fine(coarse.wear_depth_m, fine.wear_depth_m), fine
+    else:
+        wear, base = ConvergedGrid.extrapolate(coarse.wear_depth_m, averaged_onto_coarse(fine.wear_depth_m)), coarse
     after = surface + wear
     m, mf = coarse.metrics, fine.metrics
     frictional = ConvergedGrid.extrapolate(m["frictional_work_J"], mf["frictional_work_J"])
@@ -165,7 +203,7 @@ def extrapolated_record(coarse: PassageRecord, fine: PassageRecord, surface: np.
         "power_ratio": np.array([EnergyAccount(f, c).ratio for f, c in zip(frictional, creep)]),
         "slip_length_m": mf["slip_length_m"],
     }
-    return dataclasses.replace(coarse, surface_depth_m=after, wear_depth_m=wear, metrics=metrics)
+    return dataclasses.replace(base, surface_depth_m=after, wear_depth_m=wear, metrics=metrics)
 
 
 def simulation_of(scenario, **options) -> Simulation:

@@ -32,7 +32,7 @@ import numpy as np
 
 from corrugate.physics.contact import ContactAreaAtGridEdge, Creepage, SolverDidNotConverge, TransientRolling
 from corrugate.physics.contact.converged import lateral_profile
-from corrugate.physics.contact.friction import friction_law
+from corrugate.physics.contact.friction import Coulomb, friction_law
 from corrugate.physics.contact.grid import ContactGrid
 from corrugate.physics.contact.grid_choice import (FREE_WHEELSET_MAX_WIDTH_M, HALVING_MARGIN, MAX_CHECK_HALVINGS,
                                                    ConvergedGrid, carter_friction,
@@ -188,26 +188,34 @@ class _SteadyRolling:
         return steps, used, float(wheelset.state[2])
 
 
-def pick_pair(scenario, halvings: int = 0) -> tuple[ConvergedGrid, PairBasis]:
+def pick_pair(scenario, halvings: int = 0, coarser_steps: int = 0) -> tuple[ConvergedGrid, PairBasis]:
     """The Richardson pair of a scenario (contact.grid: converged) and what it was picked from: Carter's
     pair of its steady rolling on the explicit grid (carter_pair); `halvings` > 0 halves both grids that
-    many times (the convergence check of the pair). InputError naming contact.grid (or the drive torque a
-    free wheelset cannot carry in steady rolling)."""
-    choice, basis, *_ = carter_pair(scenario)
+    many times (the convergence check of the pair); `coarser_steps` as carter_pair's. InputError naming
+    contact.grid (or the drive torque a free wheelset cannot carry in steady rolling)."""
+    choice, basis, *_ = carter_pair(scenario, coarser_steps)
     return halved(choice, halvings), basis
 
 
-def carter_pair(scenario):
+def carter_pair(scenario, coarser_steps: int = 0):
     """(Carter's pair, its PairBasis, the _SteadyRolling, the explicit grid and the steady RollingSteps on
     it): from each wheel's steady rolling at its static load on the explicit grid (module docstring), the
-    pair of the wheel whose slip zone needs the finest elements (grid_choice.converged_grid)."""
+    pair of the wheel whose slip zone needs the finest elements (grid_choice.converged_grid).
+    `coarser_steps` > 0 lets the coarse grid be up to that many doublings coarser than the explicit grid's
+    element where Carter's rule allows it (a measurement, benchmarks/passage.py --coarser: not the pick of a
+    scenario, docs/contact.md, Converged passages); coarser_pair_allowed says where."""
     explicit = explicit_scenario(scenario, contact_geometry(scenario)[0])
     grid = contact_geometry(explicit)[0]
-    coefficient = carter_friction(friction_law(solver_friction(explicit.contact.friction)))
+    law = friction_law(solver_friction(explicit.contact.friction))
+    coefficient = carter_friction(law)
     speed = min(explicit.speed.distinct_m_per_s())
     checked = check_run(explicit)
     rolling = _SteadyRolling(explicit, checked, speed)
     steps, creepages_used, omega = rolling.solve(grid)
+    if coarser_steps and not coarser_pair_allowed(explicit, grid, law, omega, coarser_steps):
+        raise InputError("contact.grid", "converged: a pair coarser than the explicit grid was measured with "
+                                         "prescribed rotation and Coulomb friction only, every wheelset a whole "
+                                         "number of coarse elements behind the first")
     wheels, choices = [], []
     for i, (w, step) in enumerate(zip(checked.wheels, steps)):
         f = step.forces
@@ -216,12 +224,26 @@ def carter_pair(scenario):
         try:
             choices.append(converged_grid(grid, f["Fn_N"], float(np.hypot(*force)), coefficient,
                                           contact_half_length(grid, step.pressure),
-                                          max_width_m=None if omega is None else FREE_WHEELSET_MAX_WIDTH_M))
+                                          max_width_m=None if omega is None else FREE_WHEELSET_MAX_WIDTH_M,
+                                          coarser_steps=coarser_steps))
         except ValueError as error:
             raise InputError("contact.grid", f"converged: wheel {w.number} at its static load: {error}") from None
     basis = PairBasis("free wheelset's steady rolling" if omega is not None else "stated creepages", tuple(wheels),
                       omega, None if omega is None else float(rolling.motion.params.drive_torque_N_m))
     return min(choices, key=lambda c: c.coarse.dx), basis, rolling, grid, steps
+
+
+def coarser_pair_allowed(explicit, grid: ContactGrid, law, omega: Optional[float], coarser_steps: int) -> bool:
+    """Whether the pair's coarse grid may be `coarser_steps` doublings coarser than the explicit grid's
+    element: only where that was measured, prescribed rotation (omega None) with Coulomb friction
+    (docs/contact.md, Converged passages: the 1.6 / 0.8 mm pair on the paper's Sec. 4.1 passage). A free
+    wheelset turns its grid's creep-force error into its creepage (the 1.68 mm grid's steady force is 2.7 %
+    above the 0.84 mm one's at 80 % of f Fn), a law's slip velocities on 1.6 mm steps are not measured, and
+    every wheelset behind the first must stand a whole number of coarse elements back."""
+    if omega is not None or not isinstance(law, Coulomb):
+        return False
+    coarse_dx = grid.dx * 2**coarser_steps
+    return all(abs(p / coarse_dx - round(p / coarse_dx)) < 1e-6 for p in explicit.vehicle.axle_positions_m)
 
 
 def steady_halving(rolling: _SteadyRolling, grid: ContactGrid, steps: list[RollingStep], omega: Optional[float],

@@ -12,7 +12,10 @@ rolling direction only (the element width stays, the ratio does not depend on it
 are at most FREE_WHEELSET_MAX_WIDTH_M wide, for its creep force): a coarse grid of
 element length dx <= w / SLIP_ELEMENTS and a fine one of dx / 2, both with the step of one element;
 any quantity Q (frictional power, wear per rail cell) is taken as 2 Q(dx/2) - Q(dx). The extrapolated
-power ratio's distance from one (its continuum value) is the method's error estimate.
+power ratio's distance from one (its continuum value) is the method's error estimate. The coarse grid is
+never coarser than the scenario's element unless asked (coarser_steps, a measurement: the 1.6 / 0.8 mm pair
+on the paper's curve contact meets the power ratio but its wear is 2.7 % off the 0.4 / 0.2 mm pair's,
+docs/contact.md, Converged passages).
 """
 
 from __future__ import annotations
@@ -100,13 +103,14 @@ def carter_friction(law: FrictionLaw) -> float:
     return float(law.bounds()[1])
 
 
-def element_length(slip_length_m: float, paper_dx_m: float, slip_elements: float = SLIP_ELEMENTS) -> float:
-    """The coarse grid's element length: paper_dx / 2^m, the largest such that slip_length / dx >=
-    slip_elements (nested with the paper's cells, so that a rail cell of the paper's grid is a whole
-    number of the finer grids' cells)."""
+def element_length(slip_length_m: float, paper_dx_m: float, slip_elements: float = SLIP_ELEMENTS,
+                   coarser_steps: int = 0) -> float:
+    """The coarse grid's element length: paper_dx / 2^m, m >= -coarser_steps, the largest such that
+    slip_length / dx >= slip_elements (nested with the paper's cells: a rail cell of the paper's grid is a
+    whole number of the finer grids' cells, or of the paper's grid half a coarser one)."""
     if not slip_length_m > 0.0:
         raise ValueError("the slip zone has no length: the contact sticks everywhere (no creepage)")
-    halvings = max(0, math.ceil(math.log2(slip_elements * paper_dx_m / slip_length_m)))
+    halvings = max(-int(coarser_steps), math.ceil(math.log2(slip_elements * paper_dx_m / slip_length_m)))
     return paper_dx_m / 2**halvings
 
 
@@ -120,18 +124,20 @@ def resolving_element_length(slip_length_m: float, paper_dx_m: float, ratio: flo
 
 def converged_grid(grid: ContactGrid, normal_force_N: float, creep_force_N: float, friction: float,
                    half_length_m: float, slip_elements: float = SLIP_ELEMENTS,
-                   max_width_m: Optional[float] = None) -> ConvergedGrid:
+                   max_width_m: Optional[float] = None, coarser_steps: int = 0) -> ConvergedGrid:
     """The Richardson pair for a contact of this load, creep force |F| and half-length along the rolling
     direction (from a solve on `grid`, the scenario's explicit grid: the creep force converges much
     faster than the frictional power, 0.154 / 0.151 / 0.151 of f Fn on 0.8 / 0.4 / 0.2 mm). The pair
-    covers the same patch as `grid` (nx dx and ny dy kept), with its element width halved until it is at
-    most `max_width_m` (None: the grid's width)."""
+    covers the same patch as `grid` (nx dx and ny dy kept; a coarse grid up to `coarser_steps` doublings
+    coarser than `grid`'s element, element_length, has the whole coarse elements that cover it: 11 of
+    1.6 mm over the paper's 21 of 0.8 mm), with its element width halved until it is at most
+    `max_width_m` (None: the grid's width)."""
     if not (normal_force_N > 0.0 and friction > 0.0 and half_length_m > 0.0):
         raise ValueError("the normal force, the friction coefficient and the contact length must be positive")
     fraction = abs(creep_force_N) / (friction * normal_force_N)
     slip = carter_slip_length(half_length_m, fraction)
-    dx = element_length(slip, grid.dx, slip_elements)
-    nx = round(grid.nx * grid.dx / dx)
+    dx = element_length(slip, grid.dx, slip_elements, coarser_steps)
+    nx = math.ceil(grid.nx * grid.dx / dx - 1e-9)
     ny, dy = grid.ny, grid.dy
     while max_width_m is not None and dy > max_width_m * (1.0 + 1e-9):
         ny, dy = 2 * ny, dy / 2.0
