@@ -104,6 +104,20 @@ def window_cells(wavelength_m: float, dx_m: float, period_m: float | None = None
     return max(1, round(periods * period_m / dx_m))
 
 
+def line_window_cells(wavelength_m: float, x_m: np.ndarray, period_m: float | None = None) -> int:
+    """Cells per window of the estimator on lines at `x_m`: whole pitches of `period_m` where the lines hold
+    MIN_SETTLED_WINDOWS of them, else whole wavelengths (window_cells); more than the lines for one cell."""
+    n = len(x_m)
+    if n < 2:
+        return n + 1
+    dx = abs(float(x_m[1] - x_m[0]))
+    if period_m is not None:
+        pitch_cells = window_cells(wavelength_m, dx, period_m)
+        if n // pitch_cells >= MIN_SETTLED_WINDOWS:
+            return pitch_cells
+    return window_cells(wavelength_m, dx)
+
+
 def settled_ratio(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, wavelength_m: float,
                   others: tuple = (), period_m: float | None = None, bound_windows: int = 0) -> Settled:
     """H on the settled part of the lines (the module's criterion). `x_m` evenly spaced cell centres in the
@@ -122,11 +136,7 @@ def settled_ratio(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, waveleng
     wear, probe, x_m = (np.asarray(a, dtype=float) for a in (wear, probe, x_m))
     whole = ratio_of(wear, probe, x_m, wavelength_m, others)
     n = x_m.size
-    cells = window_cells(wavelength_m, abs(float(x_m[1] - x_m[0]))) if n > 1 else n + 1
-    if period_m is not None and n > 1:
-        pitch_cells = window_cells(wavelength_m, abs(float(x_m[1] - x_m[0])), period_m)
-        if n // pitch_cells >= MIN_SETTLED_WINDOWS:
-            cells = pitch_cells
+    cells = line_window_cells(wavelength_m, x_m, period_m)
     count = n // cells
     window_m = cells * abs(float(x_m[1] - x_m[0])) if n > 1 else math.nan
     nan = complex(math.nan, math.nan)
@@ -245,3 +255,64 @@ def verdicts(growth: np.ndarray, codes: np.ndarray) -> list:
     """`verdict` of every point, as nested lists like `growth`."""
     growth, codes = np.asarray(growth, dtype=float), np.asarray(codes)
     return np.frompyfunc(lambda g, c: verdict(float(g), int(c)), 2, 1)(growth, codes).tolist()
+
+
+#: the shift between the starts of consecutive windows of `shifted_windows` [m] (docs/growth.md's pitch windows)
+WINDOW_STEP_M = 0.05
+
+
+@dataclass(frozen=True)
+class ShiftedWindows:
+    """The fits of `shifted_windows`: per window the x of its first cell's upstream edge and of its last cell's
+    downstream edge [m, the rail's x, in the rolling direction: start > end on a backward passage's lines], its
+    H and its growth per passage |1 + H| - 1."""
+
+    start_m: np.ndarray
+    end_m: np.ndarray
+    ratio: np.ndarray
+    growth: np.ndarray
+
+    @property
+    def mean(self) -> float:
+        """The windows' mean growth per passage (NaN without windows)."""
+        return float(np.mean(self.growth)) if self.growth.size else math.nan
+
+    @property
+    def sd(self) -> float:
+        """The sample standard deviation (n - 1) of the windows' growth (NaN with fewer than two). Overlapping
+        windows are not independent: this is their scatter, not a standard error of the mean."""
+        return float(np.std(self.growth, ddof=1)) if self.growth.size > 1 else math.nan
+
+    @property
+    def level(self) -> int:
+        """How many windows level (growth < 0)."""
+        return int(np.count_nonzero(self.growth < 0))
+
+
+def shifted_windows(wear: np.ndarray, probe: np.ndarray, x_m: np.ndarray, wavelength_m: float,
+                    period_m: float | None = None, step_m: float = WINDOW_STEP_M, first_cell: int | None = None,
+                    others: tuple = ()) -> ShiftedWindows:
+    """H = W / Z (ratio_of) over windows of the estimator's length (line_window_cells: whole sleeper pitches
+    of `period_m` where the lines hold MIN_SETTLED_WINDOWS of them, else whole wavelengths), started every `step_m` (rounded to whole cells, at least
+    one) from `first_cell` until a window would pass the end of the lines: how the growth varies along the
+    rail, where settled_ratio's consecutive windows from the end give a few values only. Lines as for
+    settled_ratio (in the rolling direction). `first_cell` None: where settled_ratio's windows of that length
+    start, the whole windows counted back from the end (the remainder before them, the start of the rail, left
+    out); 0: the whole line, start transient included. No windows (empty arrays) if the lines are shorter than
+    one window."""
+    wear, probe, x_m = (np.asarray(a, dtype=float) for a in (wear, probe, x_m))
+    n = x_m.size
+    empty = np.zeros(0)
+    if n < 2:
+        return ShiftedWindows(empty, empty, empty.astype(complex), empty)
+    dx = float(x_m[1] - x_m[0])  # signed, as in settled_ratio
+    cells = line_window_cells(wavelength_m, x_m, period_m)
+    step = max(1, round(step_m / abs(dx)))
+    first = n - (n // cells) * cells if first_cell is None else int(first_cell)
+    if not 0 <= first <= n:
+        raise ValueError(f"first_cell {first_cell} is outside the lines' {n} cells")
+    starts = list(range(first, n - cells + 1, step))
+    ratio = np.array([ratio_of(wear[s:s + cells], probe[s:s + cells], x_m[s:s + cells], wavelength_m, others)
+                      for s in starts], dtype=complex)
+    begin = np.array([x_m[s] - 0.5 * dx for s in starts], dtype=float)
+    return ShiftedWindows(begin, begin + cells * dx, ratio, growth_of(ratio).astype(float) if starts else empty)
