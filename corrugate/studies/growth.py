@@ -300,6 +300,19 @@ def run_task(scenario: dict, base_dir: str) -> dict:
     return out
 
 
+def probe_lines(result: dict, reference: dict, rail: int, probe_rail: int, sign: int) -> tuple:
+    """The probe's own part of a passage (run_task's `result`, `reference` the passage without the probe):
+    rail `rail`'s wear w(x) minus the reference's, rail `probe_rail`'s initial profile z(x) minus the
+    reference's (the probe) and x, in the rolling direction (`sign` -1, a backward passage, which enters the
+    rail at its end: the lines reversed). What H = W / Z is fitted on."""
+    w = np.asarray(result["wear"][rail]) - np.asarray(reference["wear"][rail])
+    z = np.asarray(result["profile"][probe_rail]) - np.asarray(reference["profile"][probe_rail])
+    x = np.asarray(result["x"])
+    if sign < 0:
+        w, z, x = w[::-1], z[::-1], x[::-1]
+    return w, z, x
+
+
 def rail_wear_and_surface(wheels, wear_depth_m: np.ndarray, initial_surface_depth_m: np.ndarray) -> tuple[list, list]:
     """Per rail, in the order the run's first wheelset has them: the passage's wear of the rail, the sum of the
     wear of every wheel on it (several wheelsets: the whole bogie's passage, its wheelsets in passing order),
@@ -525,11 +538,7 @@ def map_of_passages(scenario, tasks: list[Task], results: list[dict], speeds_m_p
         lines hold two (corrugate.analysis.growth_estimate.settled_ratio); `spans`: the last windows each
         one's bound is taken on (0: none)."""
         others = group_of[wavelength][1]
-        w = np.asarray(result["wear"][wheel]) - np.asarray(ref["wear"][wheel])
-        z = np.asarray(result["profile"][probe_wheel]) - np.asarray(ref["profile"][probe_wheel])
-        x = np.asarray(result["x"])
-        if sign < 0:  # a backward passage enters the rail at its end: the lines in the rolling direction
-            w, z, x = w[::-1], z[::-1], x[::-1]
+        w, z, x = probe_lines(result, ref, wheel, probe_wheel, sign)
         return (settled_ratio(w, z, x, wavelength, others, pitch[wheel], spans[0]),
                 settled_ratio(shorter_rail(w), shorter_rail(z), shorter_rail(x), wavelength, others,
                               pitch[wheel], spans[1]))
