@@ -39,7 +39,7 @@ from corrugate.runner.checks import wheel_parameters
 from corrugate.runner.direction import passage_directions
 from corrugate.scenario.loading import load_scenario
 from corrugate.studies.growth import DEFAULT_PROBE_AMPLITUDE_M, plan_tasks, probe_lines, run_task
-from corrugate.support.atomic import write_or_print
+from corrugate.support.atomic import atomic_output, write_or_print
 from corrugate.support.errors import InputError, PassageFailure
 
 LINE_KEYS = ("wear", "profile")
@@ -64,10 +64,12 @@ def run_passages(scenario, speed_m_per_s: float, wavelength_m: float, probe_ampl
 
 
 def save_lines(path, reference: dict, probe: dict, meta: dict) -> None:
-    """Both passages' lines (per rail) and x into an npz, with `meta` (speed, wavelength, b0) as JSON."""
+    """Both passages' lines (per rail) and x into an npz at `path` exactly (atomically; no suffix added), with
+    `meta` (speed, wavelength, b0) as JSON."""
     arrays = {f"{name}_{key}": np.asarray(result[key], dtype=float)
               for name, result in (("reference", reference), ("probe", probe)) for key in LINE_KEYS}
-    np.savez(path, x=np.asarray(probe["x"], dtype=float), meta=json.dumps(meta), **arrays)
+    with atomic_output(path) as tmp, open(tmp, "wb") as handle:
+        np.savez(handle, x=np.asarray(probe["x"], dtype=float), meta=json.dumps(meta), **arrays)
 
 
 def load_lines(path) -> tuple[dict, dict, dict]:

@@ -82,15 +82,15 @@ def test_windows_give_the_ratio_and_the_settled_value_is_the_maps(direction):
 
 
 def test_the_program_writes_the_windows_and_reanalyses_its_lines(tmp_path, capsys):
-    """main --from-lines on lines save_lines wrote: the JSON's windows, summaries and end pitches are analyse's,
+    """main --from-lines on lines save_lines wrote (under the name given, nothing left beside it): the JSON's windows, summaries and end pitches are analyse's,
     the speed, wavelength and b0 are the file's; the summary line names the count of level windows."""
     path = tmp_path / "tiny.yaml"
     path.write_text(yaml.safe_dump(tiny()))
     reference, probe = passages(decay_m=0.02)
     meta = {"speed_m_per_s": SPEED_M_PER_S, "wavelength_m": WAVELENGTH_M, "probe_amplitude_m": 0.5e-6}
-    pitch_windows.save_lines(tmp_path / "lines.npz", reference, probe, meta)
+    pitch_windows.save_lines(tmp_path / "lines.data", reference, probe, meta)  # the name given, no .npz added
     out = tmp_path / "windows.json"
-    assert pitch_windows.main([str(path), "--from-lines", str(tmp_path / "lines.npz"), "-o", str(out)]) == 0
+    assert pitch_windows.main([str(path), "--from-lines", str(tmp_path / "lines.data"), "-o", str(out)]) == 0
     document = json.loads(out.read_text())
     expected = pitch_windows.analyse(scenario_from_dict(tiny()), reference, probe, WAVELENGTH_M)
     assert document["rails"] == json.loads(json.dumps(expected))
@@ -100,3 +100,4 @@ def test_the_program_writes_the_windows_and_reanalyses_its_lines(tmp_path, capsy
     assert [e["x_end_m"] for e in ends] == sorted((e["x_end_m"] for e in ends), reverse=True)
     assert ends[0]["x_end_m"] == pytest.approx(375 * DX, abs=1e-12)
     assert f"{rail['level']} of {rail['count']} level" in capsys.readouterr().out
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["lines.data", "tiny.yaml", "windows.json"]
