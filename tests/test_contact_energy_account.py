@@ -15,8 +15,8 @@ from corrugate.physics.contact import ContactGrid, Creepage, Material, Transient
 from corrugate.physics.contact.energy import EnergyAccount, creep_work, mean_ratio, rolling_account
 from corrugate.physics.contact.stepped_rolling import SteppedRolling
 from corrugate.scenario import paper
-from tests.oracles.rolling import (carter_frictional_power, carter_slip_speed, carter_stick_half_width,
-    carter_traction)
+from tests.oracles.rolling import (carter_frictional_power, carter_power_load_exponent, carter_slip_speed,
+    carter_stick_half_width, carter_traction, carter_work_load_exponent)
 
 
 def test_carter_frictional_power_closed_form_against_quadrature():
@@ -36,6 +36,40 @@ def test_carter_frictional_power_closed_form_against_quadrature():
         xi = 2 * f * p0 * (1 - c) / E
         Q = f * (np.pi * a * p0 / 2) * (1 - c * c)
         assert closed == pytest.approx(xi * Q * V, rel=1e-12)
+
+
+def _carter_row_work_by_quadrature(load_ratio, creepage, f, p0, a, E, V):
+    """Frictional work per unit area of Carter's strip [J/m^2] at load ratio P / P0 and fixed creepage, the
+    Hertz semi-axis and peak pressure scaled as P^(1/3): the quadrature of traction times slip speed over V."""
+    scale = load_ratio ** (1.0 / 3.0)
+    p, h = p0 * scale, a * scale
+    a1 = carter_stick_half_width(creepage, f, p, h, E)
+    d = h - a1
+
+    def integrand(x):
+        return carter_traction(np.array([x]), f, p, h, a1)[0] * carter_slip_speed(np.array([x]), f, p, h, a1, E, V)[0]
+    return quad(integrand, -h, d - a1, limit=200, epsabs=0.0, epsrel=1e-12)[0] / V
+
+
+@pytest.mark.parametrize("stick_fraction", [0.2, 0.45, 0.62, 0.92, 0.95])
+def test_carter_load_exponents_against_quadrature(stick_fraction):
+    """d ln W / d ln P = (2/3) / (1 + c) of the strip's work per unit area, and (3 + c) / (3 (1 + c)) of the
+    creep-force power |xi| Q V with Q = f P (1 - c^2), at constant creepage, against central differences
+    (+-1e-3 of the load) of the quadrature of Carter's traction times slip speed and of |xi| f P (1 - c^2):
+    within 1e-5 (the differences' truncation error ~ h^2 = 1e-6, the quadrature's 1e-12 / h)."""
+    f, p0, a, E, V = 0.3, 1.25e9, 7.0e-3, 1.116e11, 22.2
+    xi = 2 * f * p0 * (1 - stick_fraction) / E
+    h = 1e-3
+    W = [_carter_row_work_by_quadrature(1 + s * h, xi, f, p0, a, E, V) for s in (-1, 1)]
+    numeric = (np.log(W[1]) - np.log(W[0])) / (np.log1p(h) - np.log1p(-h))
+    assert numeric == pytest.approx(carter_work_load_exponent(stick_fraction), abs=1e-5)
+
+    def power(load_ratio):
+        scale = load_ratio ** (1.0 / 3.0)
+        c = carter_stick_half_width(xi, f, p0 * scale, a * scale, E) / (a * scale)
+        return xi * f * load_ratio * (1 - c * c) * V
+    numeric = (np.log(power(1 + h)) - np.log(power(1 - h))) / (np.log1p(h) - np.log1p(-h))
+    assert numeric == pytest.approx(carter_power_load_exponent(stick_fraction), abs=1e-5)
 
 
 def test_energy_account_arithmetic():

@@ -66,6 +66,25 @@ def carter_frictional_power(friction: float, max_pressure: float, half_width: fl
     return np.pi * friction**2 * max_pressure**2 * half_width * speed * (1.0 - c) * (1.0 - c * c) / contact_modulus
 
 
+def carter_work_load_exponent(stick_fraction: float) -> float:
+    """d ln W / d ln P at constant creepage of Carter's strip with the semi-axis and peak pressure of a Hertz
+    contact of fixed shape (a, p0 ~ P^(1/3), the centre row of an elliptic contact treated as a 2-D strip):
+    W = D / V per unit area of the rail's line = pi f^2 p0^2 a (1 - c)(1 - c^2) / E*, c = a'/a. At constant
+    |xi| = 2 f p0 (1 - c) / E*, p0 (1 - c) = k / f with k = |xi| E* / 2, so W = pi a k^2 (1 + c) / E*, and with
+    1 - c ~ 1 / p0 ~ P^(-1/3), dc / d ln P = (1 - c) / 3:
+    d ln W / d ln P = 1/3 + (1/3)(1 - c)/(1 + c) = (2/3) / (1 + c): 1/3 when the row sticks (linear theory's
+    a xi^2), 2/3 at full slip."""
+    return (2.0 / 3.0) / (1.0 + stick_fraction)
+
+
+def carter_power_load_exponent(stick_fraction: float) -> float:
+    """d ln D / d ln P of the whole contact's frictional power at constant creepage, D = |xi| Q V, with Carter's
+    Q / (f P) = 1 - c^2 and 1 - c ~ P^(-1/3) (as carter_work_load_exponent): 1 - (2/3) c / (1 + c) =
+    (3 + c) / (3 (1 + c)): 2/3 when everything sticks (Q ~ a b xi), 1 at full slip (Q = f P)."""
+    c = stick_fraction
+    return (3.0 + c) / (3.0 * (1.0 + c))
+
+
 def carter_force_ratio(half_width: float, stick_half_width: float) -> float:
     """Q / (f P) = 1 - (a'/a)^2."""
     return 1.0 - (stick_half_width / half_width) ** 2
