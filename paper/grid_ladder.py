@@ -9,8 +9,10 @@ lengths and probe amplitudes (docs/growth.md, the free wheelset's and the tangen
 
 A grid is the element length along x in mm: elements_x is scaled so that the grid keeps the scenario's
 extent along x (0.8 -> 0.4 -> 0.2 mm doubles elements_x), elements_y and the element width are the
-scenario's (the slip zone converges with the element length along the rolling direction, issue 23). For
-each grid and analysed length one growth map (studies/growth.py) of the speeds and wavelengths: the
+scenario's (the slip zone converges with the element length along the rolling direction, issue 23); a grid
+`converged` runs every passage on the Richardson pair picked from the scenario's grid (docs/growth.md,
+Converged passages), `converged-G` on the pair picked from G mm (converged-0.4: the 0.8 / 0.4 mm pair halved).
+For each grid and analysed length one growth map (studies/growth.py) of the speeds and wavelengths: the
 settled growth per passage at b0 (the paper's 0.5 um) and, on the first length, at b0 / 2, the whole
 interior's value, where the settled part starts and the map's verdict (judged on the amplitude check on
 the first length and on the free length check, the first 2/3 of the same rail, on every length). For two
@@ -53,6 +55,7 @@ BEFORE_ISSUE_23 = {"wheelset.wheel_polar_inertia_kg_m2": 50.0, "wheelset.axle_to
 CURVE, TRACTION, BRAKING = (GROWTH / f"{name}.yaml" for name in
                             ("sec4_1_track_free_wheelset", "tangent_free_wheelset_traction",
                              "tangent_free_wheelset_braking"))
+SEC4_1 = GROWTH / "sec4_1_track.yaml"
 FRICTION = ROOT / "configs" / "friction"
 BOGIE = ROOT / "configs" / "bogie"
 
@@ -81,6 +84,12 @@ CLAIMS = {
     "friction_free_rising_60kmh_138.5mm_J50": dict(scenario=FRICTION / "sec4_1_track_free_rising.yaml",
                                                    speeds_kmh=[60.0], wavelengths_m=[0.138475],
                                                    grids=["0.8", "0.4"], lengths_m=[0.6], settings=BEFORE_ISSUE_23),
+    # docs/growth.md, The Sec. 4.1 levelling rates on a grid ladder: REPRODUCTION.md's conclusions 1a / 1b, one
+    # wheel, Eq. (2)'s prescribed creepages, jin2005_fig5, 80 km/h, the three wavelengths 81.92, 40, 186.96 mm
+    # (the finer rungs with 0.3 m of run-in, --set rail.run_in_length_m=0.3: on 0.8 mm within 0.2 % of the 1 m
+    # run-in's rates)
+    "sec4_1_levelling_80kmh": dict(scenario=SEC4_1, speeds_kmh=[80.0], wavelengths_m=[0.08192, 0.04, 0.18696],
+                                   grids=["0.8", "0.4", "0.2"], lengths_m=[0.6, 0.3], settings={}),
     # docs/growth.md, Tangent track with a driven bogie: the coarse map's growing points (Euler rail), the
     # Timoshenko rail at its pinned-pinned frequency (1072.7 Hz at 120 km/h) and that map's least levelling
     # point; the map's wavelengths are 0.01 * 30**(i / 7)
@@ -109,6 +118,9 @@ RUNS = [
     ("friction_low01_80kmh_187mm", "0.8,0.4", None, {}),
     ("friction_free_rising_60kmh_138.5mm_J50", "0.8", None, {}),
     ("friction_free_rising_60kmh_138.5mm_J50", "0.8", "0.6", RUN_IN_0_3),
+    ("sec4_1_levelling_80kmh", "0.8", None, {}),
+    ("sec4_1_levelling_80kmh", "0.4", None, {}),
+    ("sec4_1_levelling_80kmh", "0.2", "0.6", RUN_IN_0_3),
 ]
 
 
@@ -131,12 +143,25 @@ def with_settings(data: dict, settings: dict) -> dict:
     return data
 
 
+#: a rung on the Richardson pair (contact.grid: converged, docs/growth.md, Converged passages) picked from the
+#: scenario's grid ("converged") or from the explicit grid of G mm ("converged-G": the pair's halvings)
+CONVERGED = "converged"
+
+
 def on_grid(data: dict, grid: str, base_dx_m: float, base_nx: int, length_m: float) -> dict:
     """The scenario mapping `data` on elements of `grid` mm along x (the extent along x of base_nx elements
-    of base_dx_m kept; elements_y and the width untouched) over `length_m` of analysed rail."""
-    dx = float(grid) * 1e-3
+    of base_dx_m kept; elements_y and the width untouched) over `length_m` of analysed rail; `grid`
+    "converged" puts every passage on the Richardson pair picked from the scenario's grid, "converged-G" on
+    the pair picked from the explicit grid of G mm (the pair starts from its scenario's element, so G = 0.4
+    halves the 0.8 / 0.4 mm pair of the paper's grid into 0.4 / 0.2 mm)."""
+    converged = is_pair(grid)
+    explicit = grid[len(CONVERGED) + 1:] if grid.startswith(CONVERGED + "-") else (None if converged else grid)
     data = json.loads(json.dumps(data))
-    data.setdefault("contact", {}).update(element_length_m=dx, elements_x=round(base_nx * base_dx_m / dx))
+    contact = data.setdefault("contact", {})
+    if explicit is not None:
+        dx = float(explicit) * 1e-3
+        contact.update(element_length_m=dx, elements_x=round(base_nx * base_dx_m / dx))
+    contact["grid"] = CONVERGED if converged else "explicit"
     data.setdefault("rail", {})["analysed_length_m"] = length_m
     data["name"] = f"{data.get('name') or 'ladder'}_{grid}mm_{length_m:g}m"
     return data
@@ -161,6 +186,7 @@ def measure(scenario_path, speeds_m_per_s, wavelengths_m, grids, lengths_m, work
                 after = os.times()
                 half = growth_of(result.ratio_half_probe) if "amplitude" in checks else None
                 entries.append({"grid_mm": grid, "elements_x": scenario.contact.elements_x, "settings": settings or {},
+                                "element_length_m": scenario.contact.element_length_m,
                                 "run_in_length_m": scenario.rail.run_in_length_m,
                                 "elements_y": scenario.contact.elements_y, "analysed_length_m": length,
                                 "probe_amplitude_m": DEFAULT_PROBE_AMPLITUDE_M, "summary": result.summary(),
@@ -226,12 +252,28 @@ def table_lines(entry: dict) -> list[str]:
     lines = []
     for label, i, j, g, h, verdict, start, (low, high) in points(entry):
         rate = f"[{low:+.3g}, {high:+.3g}]" if not math.isfinite(g) and math.isfinite(low) else f"{g:+.3g}"
-        lines.append(f"| {entry['grid_mm']} mm ({entry['elements_x']} x {entry['elements_y']}) | "
+        lines.append(f"| {grid_label(entry)} | "
                      f"{entry['analysed_length_m']:g} m{_run_in(entry)} | {3.6 * s['speed_m_per_s'][i]:.4g} km/h | "
                      f"{1e3 * s['wavelength_m'][j]:.1f} mm | {label} | {rate} | "
                      f"{'' if not math.isfinite(h) else f'{h:+.3g}'} | "
                      f"{'' if not math.isfinite(start) else f'{start:.2f} m'} | {verdict} | {entry['wall_s']:g} s |")
     return lines
+
+
+def grid_label(entry: dict) -> str:
+    """An entry's grid: "0.4 mm (42 x 21)", or for a Richardson pair (a "converged" rung) the explicit grid it
+    was picked from, "pair from 0.8 mm (21 x 21)" (the pair's coarse member is that grid where the contact's
+    slip zone allows, docs/contact.md, Converged passages)."""
+    grid, cells = entry["grid_mm"], f"({entry['elements_x']} x {entry['elements_y']})"
+    if is_pair(grid):
+        dx = entry.get("element_length_m")
+        return f"pair from {1e3 * dx:g} mm {cells}" if dx else f"{grid} {cells}"
+    return f"{grid} mm {cells}"
+
+
+def is_pair(grid: str) -> bool:
+    """Whether a rung's grid is a Richardson pair ("converged" or "converged-G")."""
+    return grid == CONVERGED or grid.startswith(CONVERGED + "-")
 
 
 def _run_in(entry: dict) -> str:
@@ -336,7 +378,8 @@ def main(argv=None) -> int:
     parser.add_argument("-o", "--output", help="the JSON file (default: print it); with --claim all a folder")
     parser.add_argument("--speeds-kmh", default="60")
     parser.add_argument("--wavelengths", help="[m], comma-separated")
-    parser.add_argument("--grids", default="0.8,0.4,0.2", help="element lengths along x [mm], comma-separated")
+    parser.add_argument("--grids", default="0.8,0.4,0.2", help="element lengths along x [mm], comma-separated; "
+                        "converged: the Richardson pair from the scenario's grid, converged-G: from G mm (its halvings)")
     parser.add_argument("--lengths", default="0.6,0.45", help="analysed lengths [m]; the first with the b0/2 probe")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="a scenario setting by dotted key, e.g. wheelset.wheel_polar_inertia_kg_m2=50 (with --claim: "
