@@ -1,0 +1,72 @@
+"""The Sec. 4.1 levelling rate against the contact's placement on the grid (docs/growth.md, "The Sec. 4.1
+levelling rates on a grid ladder", and docs/contact.md, "The contact edge's placement and the wear's load
+derivative"): the growth map of configs/growth/sec4_1_track.yaml (one wheel, Eq. (2)'s creepages, 80 km/h,
+0.3 m of run-in, 0.6 m analysed, b0 = 0.5 um) at one wavelength on an explicit grid of G mm along x (the
+ladder's rung, paper.grid_ladder.on_grid), with the static gap's centre moved by s along x in every passage
+(benchmarks/contact_edge_placement_passages.place_contact: the runner has no option for it; the track model's
+contact point is not moved, a phase 2 pi s / lambda of at most 6 degrees here).
+
+    python benchmarks/sec41_placement.py --grid 0.8 --wavelength-m 0.08192 --shifts-mm 0 0.1 ... 0.7
+
+One line per s (H, the growth per passage |1 + H| - 1, where the settled part starts), then the growth of the
+mean H over the placements and the standard error of the per-placement rates. A 0.8 mm map takes about 10 s,
+a 0.4 mm one about a minute.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from contact_edge_placement_passages import place_contact  # noqa: E402
+
+from corrugate.analysis.growth_estimate import growth_of  # noqa: E402
+from corrugate.runner.engine import dask_client  # noqa: E402
+from corrugate.scenario.loading import load_scenario, scenario_from_dict  # noqa: E402
+from corrugate.studies.growth import growth_map  # noqa: E402
+from paper.grid_ladder import ROOT, on_grid, with_settings  # noqa: E402
+
+SPEED_M_PER_S = 80.0 / 3.6
+
+
+def scenario(grid: str, length_m: float, run_in_m: float):
+    base = load_scenario(ROOT / "configs" / "growth" / "sec4_1_track.yaml")
+    data = with_settings(base.canonical(), {"rail.run_in_length_m": run_in_m})
+    return scenario_from_dict(on_grid(data, grid, base.contact.element_length_m, base.contact.elements_x, length_m),
+                              base_dir=base._base_dir)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--grid", default="0.8", help="the element length along x [mm]")
+    parser.add_argument("--wavelength-m", type=float, default=0.08192)
+    parser.add_argument("--shifts-mm", nargs="+", type=float, default=[0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7])
+    parser.add_argument("--length-m", type=float, default=0.6)
+    parser.add_argument("--run-in-m", type=float, default=0.3)
+    args = parser.parse_args()
+    run = scenario(args.grid, args.length_m, args.run_in_m)
+    ratios = []
+    for shift_mm in args.shifts_mm:
+        place_contact(1e-3 * shift_mm)
+        with dask_client(1) as client:  # a new worker for each placement
+            client.run(place_contact, 1e-3 * shift_mm)
+            result = growth_map(run, [SPEED_M_PER_S], [args.wavelength_m], client, checks=())
+        H = complex(np.asarray(result.ratio).ravel()[0])
+        ratios.append(H)
+        print(f"grid_mm={args.grid} wavelength_m={args.wavelength_m:g} shift_mm={shift_mm:.3f} "
+              f"H={H.real:+.4e}{H.imag:+.4e}j growth_per_passage={float(np.ravel(growth_of(result.ratio))[0]):+.4e} "
+              f"settled_from_m={float(np.ravel(result.settled_start_m)[0]):.4g}", flush=True)
+    growth = np.array([abs(1 + h) - 1 for h in ratios])
+    sem = growth.std(ddof=1) / np.sqrt(growth.size) if growth.size > 1 else float("nan")
+    mean = complex(np.mean(ratios))
+    print(f"mean_over_{len(ratios)}_placements: growth_per_passage={abs(1 + mean) - 1:+.4e} "
+          f"standard_error={sem:.2e} range={growth.min():+.3e}..{growth.max():+.3e}")
+
+
+if __name__ == "__main__":
+    main()
