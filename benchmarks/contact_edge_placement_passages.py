@@ -4,13 +4,19 @@ xi = -3.4747e-4, one rail, 60 km/h, the Sec. 4.1 track, wear scale 100, 1 m of r
 explicit grid over 0.15 m, with the static gap's centre moved by s along x in every passage of the map.
 
     python benchmarks/contact_edge_placement_passages.py [--grid 0.8] [--shifts-mm 0 0.1 ... 0.7]
+        [--length-m 0.15] [--wavelength-m 0.0182] [--probe-amplitude-m 5e-7] [--move-track-point]
 
 The runner has no option for the placement: this measurement replaces `contact_geometry` (runner/checks.py, the
 quadratic gap A x^2 + B y^2 of the scenario's contact) by A (x - s)^2 + B y^2 in this process and in the map's
-one worker (dask's Client.run, a new worker for each s). The track model's contact point is not
-moved with it (a phase of 2 pi s / lambda, 12 degrees at s = 0.6 mm). One line per s: H (complex), the growth per
-passage and where the settled part starts (nan: none; the whole interior's fit); last, the mean of H over the
-placements given. A 0.8 mm map takes about 30 s of wall time.
+one worker (dask's Client.run, a new worker for each s). By default the track model's contact point is not
+moved with it: the load's part of the wear is then laid s downstream of where a consistent model lays it, a
+phase e^{-iks} on that part of H (12 degrees at s = 0.6 mm, 18.2 mm). --move-track-point also moves it: the
+track model's irregularity input (runner/passage.py dynamics_depth, the centre-line depth under the window's
+centre at each step) is taken s ahead, linearly interpolated between the steps. One line per s: H (complex),
+the growth per passage and where the settled part starts (nan: none; the whole interior's fit); last, the mean
+of H over the placements given, raw and with every H multiplied by e^{+iks} (as if all of H came through the
+load; --move-track-point measures it), each with the standard error of the per-placement growth rates
+(sd / sqrt(K)) and their range. A 0.8 mm map takes 5-60 s of wall time, depending on the machine's load.
 """
 
 from __future__ import annotations
@@ -24,17 +30,33 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from corrugate.analysis.growth_estimate import growth_of  # noqa: E402
 from corrugate.runner.engine import dask_client  # noqa: E402
+from corrugate.studies.growth import DEFAULT_PROBE_AMPLITUDE_M  # noqa: E402
 from corrugate.studies.growth import growth_map  # noqa: E402
 from paper.converged_growth import SPEED_M_PER_S, scenario  # noqa: E402
 
 WAVELENGTH_M = 0.015 * 20 ** (2 / 31)  # 18.2 mm, the tangent maps' axis (paper/converged_growth.py)
 
 
-def place_contact(shift_m: float) -> float:
-    """Make the runner build every passage's static gap with its centre at x = shift_m (this process only)."""
+def place_contact(shift_m: float, track_point_shift_cells: float = 0.0) -> float:
+    """Make the runner build every passage's static gap with its centre at x = shift_m (this process only),
+    and with track_point_shift_cells > 0 the track model's irregularity input taken that many cells ahead of
+    the window's centre (linear interpolation between the steps' centre-line depths): the contact point of
+    the dynamics moved with the gap."""
     import corrugate.runner.checks as checks
+    import corrugate.runner.passage as passage
     import corrugate.runner.simulation as simulation
     from corrugate.physics.contact import ContactGrid, Material
+
+    original_depth = getattr(passage, "_unshifted_dynamics_depth", passage.dynamics_depth)
+    passage._unshifted_dynamics_depth = original_depth
+    whole, part = divmod(track_point_shift_cells, 1.0)
+
+    def shifted_depth(*args, **kwargs):
+        depth = original_depth(*args, **kwargs)
+        index = np.arange(depth.size) + int(whole)
+        ahead = depth[np.clip(index, 0, depth.size - 1)]
+        return (1.0 - part) * ahead + part * depth[np.clip(index + 1, 0, depth.size - 1)]
+    passage.dynamics_depth = shifted_depth if track_point_shift_cells > 0.0 else original_depth
 
     def shifted_geometry(scn):
         c = scn.contact
@@ -51,22 +73,42 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--grid", default="0.8", help="the element length along x [mm] (paper/grid_ladder.on_grid)")
     parser.add_argument("--shifts-mm", nargs="+", type=float, default=[0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7])
-    parser.add_argument("--length-m", type=float, default=0.15)
+    parser.add_argument("--length-m", type=float, default=0.15, help="the analysed length [m]")
+    parser.add_argument("--wavelength-m", type=float, default=WAVELENGTH_M, help="the probe's wavelength [m]")
+    parser.add_argument("--probe-amplitude-m", type=float, default=DEFAULT_PROBE_AMPLITUDE_M,
+                        help="the probe's amplitude b0 [m] (default the paper's 0.5 um)")
+    parser.add_argument("--move-track-point", action="store_true",
+                        help="move the track model's contact point with the gap (no phase 2 pi s / lambda)")
     args = parser.parse_args()
+    dx_m = scenario(args.grid, args.length_m).contact.element_length_m
+    k = 2.0 * np.pi / args.wavelength_m
     ratios = []
     for shift_mm in args.shifts_mm:
-        place_contact(1e-3 * shift_mm)
+        cells = 1e-3 * shift_mm / dx_m if args.move_track_point else 0.0
+        place_contact(1e-3 * shift_mm, cells)
         with dask_client(1) as client:  # a new worker for each placement
-            client.run(place_contact, 1e-3 * shift_mm)
-            result = growth_map(scenario(args.grid, args.length_m), [SPEED_M_PER_S], [WAVELENGTH_M], client, checks=())
+            client.run(place_contact, 1e-3 * shift_mm, cells)
+            result = growth_map(scenario(args.grid, args.length_m), [SPEED_M_PER_S], [args.wavelength_m], client,
+                                probe_amplitude_m=args.probe_amplitude_m, checks=())
             H = complex(np.asarray(result.ratio).ravel()[0])
             ratios.append(H)
-            print(f"grid_mm={args.grid} shift_mm={shift_mm:.3f} H={H.real:+.4e}{H.imag:+.4e}j "
+            print(f"grid_mm={args.grid} wavelength_m={args.wavelength_m:.5g} b0_m={args.probe_amplitude_m:.3g} "
+                  f"length_m={args.length_m:g} track_point_moved={args.move_track_point} "
+                  f"shift_mm={shift_mm:.3f} H={H.real:+.4e}{H.imag:+.4e}j "
                   f"growth_per_passage={float(np.ravel(growth_of(result.ratio))[0]):+.4e} "
                   f"settled_from_m={float(np.ravel(result.settled_start_m)[0]):.4g}", flush=True)
-    mean = complex(np.mean(ratios))
-    print(f"mean_over_{len(ratios)}_placements: H={mean.real:+.4e}{mean.imag:+.4e}j "
-          f"growth_per_passage={abs(1 + mean) - 1:+.4e}")
+    ratios = np.array(ratios)
+    shifts_m = 1e-3 * np.array(args.shifts_mm)
+    # The track model's contact point stays at the window's centre, so the load's part of the wear pattern is
+    # laid s downstream of where a consistent model lays it: H_measured = H e^{-iks} (H = W / Z of
+    # Re(. e^{ikx}), corrugate.analysis.growth_estimate); "phase-corrected" multiplies each H by e^{+iks}.
+    for name, values in (("raw", ratios), ("phase_corrected", ratios * np.exp(1j * k * shifts_m))):
+        mean = complex(np.mean(values))
+        growth = np.abs(1 + values) - 1
+        sem = float(np.std(growth, ddof=1) / np.sqrt(len(growth))) if len(growth) > 1 else float("nan")
+        print(f"mean_over_{len(values)}_placements_{name}: H={mean.real:+.4e}{mean.imag:+.4e}j "
+              f"growth_per_passage={abs(1 + mean) - 1:+.4e} sem_over_placements={sem:.2e} "
+              f"range={growth.min():+.3e}..{growth.max():+.3e}")
 
 
 if __name__ == "__main__":
