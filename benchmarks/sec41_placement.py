@@ -1,10 +1,11 @@
 """The Sec. 4.1 levelling rate against the contact's placement on the grid (docs/growth.md, "The Sec. 4.1
 levelling rates on a grid ladder", and docs/contact.md, "The contact edge's placement and the wear's load
 derivative"): the growth map of configs/growth/sec4_1_track.yaml (one wheel, Eq. (2)'s creepages, 80 km/h,
-0.3 m of run-in, 0.6 m analysed, b0 = 0.5 um) at one wavelength on an explicit grid of G mm along x (the
+0.3 m of run-in, 0.6 m analysed, b0 = 0.5 um; --length-m, --probe-amplitude-m) at one wavelength on an explicit grid of G mm along x (the
 ladder's rung, paper.grid_ladder.on_grid), with the static gap's centre moved by s along x in every passage
 (benchmarks/contact_edge_placement_passages.place_contact: the runner has no option for it; the track model's
-contact point is not moved, a phase 2 pi s / lambda of at most 6 degrees here).
+contact point is not moved, a phase 2 pi s / lambda of at most 6 degrees here, unless --move-track-point:
+then the track model's irregularity input is taken s ahead, as in contact_edge_placement_passages).
 
     python benchmarks/sec41_placement.py --grid 0.8 --wavelength-m 0.08192 --shifts-mm 0 0.1 ... 0.7
 
@@ -28,7 +29,7 @@ from contact_edge_placement_passages import place_contact  # noqa: E402
 from corrugate.analysis.growth_estimate import growth_of  # noqa: E402
 from corrugate.runner.engine import dask_client  # noqa: E402
 from corrugate.scenario.loading import load_scenario, scenario_from_dict  # noqa: E402
-from corrugate.studies.growth import growth_map  # noqa: E402
+from corrugate.studies.growth import DEFAULT_PROBE_AMPLITUDE_M, growth_map  # noqa: E402
 from paper.grid_ladder import ROOT, on_grid, with_settings  # noqa: E402
 
 SPEED_M_PER_S = 80.0 / 3.6
@@ -48,17 +49,25 @@ def main() -> None:
     parser.add_argument("--shifts-mm", nargs="+", type=float, default=[0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7])
     parser.add_argument("--length-m", type=float, default=0.6)
     parser.add_argument("--run-in-m", type=float, default=0.3)
+    parser.add_argument("--probe-amplitude-m", type=float, default=DEFAULT_PROBE_AMPLITUDE_M,
+                        help="the probe's amplitude b0 [m] (default the paper's 0.5 um)")
+    parser.add_argument("--move-track-point", action="store_true",
+                        help="move the track model's contact point with the gap (contact_edge_placement_passages)")
     args = parser.parse_args()
     run = scenario(args.grid, args.length_m, args.run_in_m)
+    dx_m = run.contact.element_length_m
     ratios = []
     for shift_mm in args.shifts_mm:
-        place_contact(1e-3 * shift_mm)
+        cells = 1e-3 * shift_mm / dx_m if args.move_track_point else 0.0
+        place_contact(1e-3 * shift_mm, cells)
         with dask_client(1) as client:  # a new worker for each placement
-            client.run(place_contact, 1e-3 * shift_mm)
-            result = growth_map(run, [SPEED_M_PER_S], [args.wavelength_m], client, checks=())
+            client.run(place_contact, 1e-3 * shift_mm, cells)
+            result = growth_map(run, [SPEED_M_PER_S], [args.wavelength_m], client,
+                                probe_amplitude_m=args.probe_amplitude_m, checks=())
         H = complex(np.asarray(result.ratio).ravel()[0])
         ratios.append(H)
-        print(f"grid_mm={args.grid} wavelength_m={args.wavelength_m:g} shift_mm={shift_mm:.3f} "
+        print(f"grid_mm={args.grid} wavelength_m={args.wavelength_m:g} b0_m={args.probe_amplitude_m:.3g} "
+              f"length_m={args.length_m:g} track_point_moved={args.move_track_point} shift_mm={shift_mm:.3f} "
               f"H={H.real:+.4e}{H.imag:+.4e}j growth_per_passage={float(np.ravel(growth_of(result.ratio))[0]):+.4e} "
               f"settled_from_m={float(np.ravel(result.settled_start_m)[0]):.4g}", flush=True)
     growth = np.array([abs(1 + h) - 1 for h in ratios])
