@@ -80,25 +80,39 @@ def main() -> None:
     parser.add_argument("--move-track-point", action="store_true",
                         help="move the track model's contact point with the gap (no phase 2 pi s / lambda)")
     args = parser.parse_args()
-    dx_m = scenario(args.grid, args.length_m).contact.element_length_m
-    k = 2.0 * np.pi / args.wavelength_m
+    ratios = placement_ratios(scenario(args.grid, args.length_m), SPEED_M_PER_S, args.wavelength_m, args.shifts_mm,
+                              args.probe_amplitude_m, args.move_track_point,
+                              f"grid_mm={args.grid} length_m={args.length_m:g}")
+    print_placement_means(ratios, args.shifts_mm, args.wavelength_m)
+
+
+def placement_ratios(run, speed_m_per_s: float, wavelength_m: float, shifts_mm, probe_amplitude_m: float,
+                     move_track_point: bool, label: str) -> np.ndarray:
+    """H of `run`'s growth map at one speed and wavelength for each placement s of the contact (a new worker
+    each; with `move_track_point` the track model's contact point moved with the gap), one line printed each."""
+    dx_m = run.contact.element_length_m
     ratios = []
-    for shift_mm in args.shifts_mm:
-        cells = 1e-3 * shift_mm / dx_m if args.move_track_point else 0.0
+    for shift_mm in shifts_mm:
+        cells = 1e-3 * shift_mm / dx_m if move_track_point else 0.0
         place_contact(1e-3 * shift_mm, cells)
         with dask_client(1) as client:  # a new worker for each placement
             client.run(place_contact, 1e-3 * shift_mm, cells)
-            result = growth_map(scenario(args.grid, args.length_m), [SPEED_M_PER_S], [args.wavelength_m], client,
-                                probe_amplitude_m=args.probe_amplitude_m, checks=())
-            H = complex(np.asarray(result.ratio).ravel()[0])
-            ratios.append(H)
-            print(f"grid_mm={args.grid} wavelength_m={args.wavelength_m:.5g} b0_m={args.probe_amplitude_m:.3g} "
-                  f"length_m={args.length_m:g} track_point_moved={args.move_track_point} "
-                  f"shift_mm={shift_mm:.3f} H={H.real:+.4e}{H.imag:+.4e}j "
-                  f"growth_per_passage={float(np.ravel(growth_of(result.ratio))[0]):+.4e} "
-                  f"settled_from_m={float(np.ravel(result.settled_start_m)[0]):.4g}", flush=True)
-    ratios = np.array(ratios)
-    shifts_m = 1e-3 * np.array(args.shifts_mm)
+            result = growth_map(run, [speed_m_per_s], [wavelength_m], client,
+                                probe_amplitude_m=probe_amplitude_m, checks=())
+        H = complex(np.asarray(result.ratio).ravel()[0])
+        ratios.append(H)
+        print(f"{label} wavelength_m={wavelength_m:.5g} b0_m={probe_amplitude_m:.3g} "
+              f"track_point_moved={move_track_point} shift_mm={shift_mm:.3f} H={H.real:+.4e}{H.imag:+.4e}j "
+              f"growth_per_passage={float(np.ravel(growth_of(result.ratio))[0]):+.4e} "
+              f"settled_from_m={float(np.ravel(result.settled_start_m)[0]):.4g}", flush=True)
+    return np.array(ratios)
+
+
+def print_placement_means(ratios: np.ndarray, shifts_mm, wavelength_m: float) -> None:
+    """The growth of the mean H over the placements, raw and phase-corrected, with the standard error (as if the
+    placements were random samples; the half-sets' difference is the quadrature's error) and range."""
+    k = 2.0 * np.pi / wavelength_m
+    shifts_m = 1e-3 * np.array(shifts_mm)
     # The track model's contact point stays at the window's centre, so the load's part of the wear pattern is
     # laid s downstream of where a consistent model lays it: H_measured = H e^{-iks} (H = W / Z of
     # Re(. e^{ikx}), corrugate.analysis.growth_estimate); "phase-corrected" multiplies each H by e^{+iks}.
@@ -109,7 +123,6 @@ def main() -> None:
         print(f"mean_over_{len(values)}_placements_{name}: H={mean.real:+.4e}{mean.imag:+.4e}j "
               f"growth_per_passage={abs(1 + mean) - 1:+.4e} sem_over_placements={sem:.2e} "
               f"range={growth.min():+.3e}..{growth.max():+.3e}")
-
 
 if __name__ == "__main__":
     main()

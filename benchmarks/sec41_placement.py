@@ -20,16 +20,13 @@ import argparse
 import sys
 from pathlib import Path
 
-import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from contact_edge_placement_passages import place_contact  # noqa: E402
+from contact_edge_placement_passages import placement_ratios, print_placement_means  # noqa: E402
 
-from corrugate.analysis.growth_estimate import growth_of  # noqa: E402
-from corrugate.runner.engine import dask_client  # noqa: E402
 from corrugate.scenario.loading import load_scenario, scenario_from_dict  # noqa: E402
-from corrugate.studies.growth import DEFAULT_PROBE_AMPLITUDE_M, growth_map  # noqa: E402
+from corrugate.studies.growth import DEFAULT_PROBE_AMPLITUDE_M  # noqa: E402
 from paper.grid_ladder import ROOT, on_grid, with_settings  # noqa: E402
 
 SPEED_M_PER_S = 80.0 / 3.6
@@ -54,28 +51,10 @@ def main() -> None:
     parser.add_argument("--move-track-point", action="store_true",
                         help="move the track model's contact point with the gap (contact_edge_placement_passages)")
     args = parser.parse_args()
-    run = scenario(args.grid, args.length_m, args.run_in_m)
-    dx_m = run.contact.element_length_m
-    ratios = []
-    for shift_mm in args.shifts_mm:
-        cells = 1e-3 * shift_mm / dx_m if args.move_track_point else 0.0
-        place_contact(1e-3 * shift_mm, cells)
-        with dask_client(1) as client:  # a new worker for each placement
-            client.run(place_contact, 1e-3 * shift_mm, cells)
-            result = growth_map(run, [SPEED_M_PER_S], [args.wavelength_m], client,
-                                probe_amplitude_m=args.probe_amplitude_m, checks=())
-        H = complex(np.asarray(result.ratio).ravel()[0])
-        ratios.append(H)
-        print(f"grid_mm={args.grid} wavelength_m={args.wavelength_m:g} b0_m={args.probe_amplitude_m:.3g} "
-              f"length_m={args.length_m:g} track_point_moved={args.move_track_point} shift_mm={shift_mm:.3f} "
-              f"H={H.real:+.4e}{H.imag:+.4e}j growth_per_passage={float(np.ravel(growth_of(result.ratio))[0]):+.4e} "
-              f"settled_from_m={float(np.ravel(result.settled_start_m)[0]):.4g}", flush=True)
-    growth = np.array([abs(1 + h) - 1 for h in ratios])
-    sem = growth.std(ddof=1) / np.sqrt(growth.size) if growth.size > 1 else float("nan")
-    mean = complex(np.mean(ratios))
-    print(f"mean_over_{len(ratios)}_placements: growth_per_passage={abs(1 + mean) - 1:+.4e} "
-          f"standard_error={sem:.2e} range={growth.min():+.3e}..{growth.max():+.3e}")
-
+    ratios = placement_ratios(scenario(args.grid, args.length_m, args.run_in_m), SPEED_M_PER_S, args.wavelength_m,
+                              args.shifts_mm, args.probe_amplitude_m, args.move_track_point,
+                              f"grid_mm={args.grid} length_m={args.length_m:g}")
+    print_placement_means(ratios, args.shifts_mm, args.wavelength_m)
 
 if __name__ == "__main__":
     main()
