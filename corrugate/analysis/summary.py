@@ -140,6 +140,8 @@ def info_summary(path, n_peaks: int = 5) -> dict:
         "steps_per_passage": int(r["load_N"].shape[-1]) if r.complete_passages else None,
         "contact_energy": file_energy({**r.arrays, "wheel": r.wheels, "x_m": r.x_m, "y_m": r.y_m}, elements_x(r)),
     }
+    if "contact_placements" in a:  # files written before contact.placements have one (and say nothing)
+        common["contact_placements"] = int(a["contact_placements"])
     axles = sorted({int(w.get("axle", 1)) for w in r.wheel_attributes})
     if len(axles) > 1:
         common["wheelsets"] = len(axles)

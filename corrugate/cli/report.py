@@ -56,7 +56,8 @@ def format_info(summary: dict) -> str:
         f"dynamics {summary['dynamics_model']}, {wheel}, wear scale {summary['wear_scale']}"
         + (f", friction {summary['friction']}" if summary["friction"] else ""),
         f"rail grid {g['cells_across']} x {g['cells_along']} cells of {1e3 * (g['cell_length_m'] or 0):.3g} mm "
-        f"({g['analysed_length_m']:.4g} m), {summary['steps_per_passage']} contact steps per passage",
+        f"({g['analysed_length_m']:.4g} m), {summary['steps_per_passage']} contact steps per passage"
+        + placements_text(summary.get("contact_placements", 1)),
         f"traffic: a passage is {passage}"
         f" and stands for {summary['wear_scale']:g} real ones; axle load {traffic['axle_load_t']:.4g} t "
         f"({'stated' if traffic['axle_load_stated'] else 'from the static wheel load'}), "
@@ -77,6 +78,13 @@ def format_info(summary: dict) -> str:
     if "wheelset" in summary:
         lines += format_wheelset(summary["wheelset"])
     return "\n".join(lines)
+
+
+def placements_text(placements: int) -> str:
+    """contact.placements K > 1: what a passage is the mean of (none for the paper's single placement)."""
+    if placements == 1:
+        return ""
+    return f", each the mean of {placements} placements of the contact on its grid (k dx / {placements} ahead)"
 
 
 def format_converged(grid) -> list[str]:

@@ -37,8 +37,8 @@ from corrugate.physics.contact.rolling import single_threaded_blas
 from corrugate.physics.dynamics.axles import simulate_axles
 from corrugate.physics.errors import ModelInputError
 from corrugate.physics.rail_grid import contact_steps
-from corrugate.runner.passage import (PassageResult, PassageSetup, WheelsetSetup, _run_wheels, dynamics_depth,
-                                      run_wheelset_passage)
+from corrugate.runner.passage import (PassageResult, PassageSetup, WheelsetSetup, _run_wheels, depth_ahead,
+                                      dynamics_depth, run_wheelset_passage)
 from corrugate.support.errors import PassageFailure
 
 
@@ -61,8 +61,9 @@ def rail_loads(setups: list[PassageSetup], surface: np.ndarray, speed_m_per_s: f
     depths, positions = [], []
     for setup in setups:
         behind = setup.axle_steps
-        depth = dynamics_depth(surface, nx, run_in + behind, setup.ends_seen_by_dynamics, after_steps=last - behind)
-        x_dyn = (k - run_in - behind + nx / 2.0) * dx + setup.dynamics_offset_m
+        depth = depth_ahead(dynamics_depth(surface, nx, run_in + behind, setup.ends_seen_by_dynamics,
+                                           after_steps=last - behind), setup.placement_m / dx)
+        x_dyn = (k - run_in - behind + nx / 2.0) * dx + setup.placement_m + setup.dynamics_offset_m
         if setup.flexibility is not None:
             fl = setup.flexibility(speed_m_per_s)
             if fl is not None:

@@ -135,12 +135,13 @@ class CheckedRun:
     wheelset_motion: Optional[FreeWheelset]
 
 
-def contact_geometry(scenario):
-    """The contact grid, the material and the quadratic gap of the scenario's contact (Eq. 3)."""
+def contact_geometry(scenario, centre_x_m: float = 0.0):
+    """The contact grid, the material and the quadratic gap of the scenario's contact (Eq. 3), the gap's
+    minimum `centre_x_m` from the grid's centre along x (a placement, corrugate.runner.placements)."""
     c = scenario.contact
     grid = ContactGrid(nx=c.elements_x, ny=c.elements_y, dx=c.element_length_m, dy=c.element_width_m)
     material = Material(shear_modulus=c.shear_modulus_Pa, poisson=c.poisson)
-    gap = quadratic_gap(grid, 1.0 / (2.0 * c.wheel_radius_m), 1.0 / (2.0 * c.rail_crown_radius_m))
+    gap = quadratic_gap(grid, 1.0 / (2.0 * c.wheel_radius_m), 1.0 / (2.0 * c.rail_crown_radius_m), centre_x_m)
     return grid, material, gap
 
 

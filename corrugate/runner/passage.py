@@ -19,6 +19,9 @@ Order of things in passage k:
    the quadratic geometry plus the rail surface under the window. The tangential state starts from the
    steady-rolling solution of the first step (no start-up artefact) and again after any loss of contact;
    the solver forgets what earlier passages left (ContactSolver.reset), so a resumed run is bit-identical.
+   A placed contact (PassageSetup.placement_m = s, contact.placements, corrugate.runner.placements) has its
+   gap's minimum and its spin's centre s ahead of the window's centre, and the track model sees the rail
+   and the sleepers at x_P + s.
    Every passage is one of a wheelset of N >= 1 wheels (`WheelsetSetup`; wheelset.rails: one is N = 1):
    each wheel has its own load history from its own track model (the vertical models are independent),
    and one contact loop solves the wheels in order at every step s, each with its own solver, gap and
@@ -83,6 +86,7 @@ class PassageSetup:
     slope_rate: bool = False           # the dynamics also give d2w/(dx dt) at x_P (a free wheelset's rail_head term)
     axle: int = 1                      # the wheel's wheelset (vehicle.axle_positions_m, 1 = the first)
     axle_steps: int = 0                # how many rolling steps its wheelset runs behind the first (corrugate.runner.axles)
+    placement_m: float = 0.0           # the contact's centre ahead of the window's centre, 0 <= s < dx (runner/placements.py)
 
     @property
     def step_m(self) -> float:
@@ -209,6 +213,18 @@ def dynamics_depth(surface: np.ndarray, nx: int, run_in_steps: int, ends: str = 
     return depth
 
 
+def depth_ahead(depth: np.ndarray, steps: float) -> np.ndarray:
+    """The depth `steps` (>= 0, fractional) rolling steps ahead of each step's, linearly interpolated between
+    the steps (the last step's beyond the end): what the track model sees of a contact placed that far ahead
+    of the window's centre (PassageSetup.placement_m)."""
+    if steps == 0.0:
+        return depth
+    whole, part = divmod(steps, 1.0)
+    index = np.arange(depth.size) + int(whole)
+    last = depth.size - 1
+    return (1.0 - part) * depth[np.clip(index, 0, last)] + part * depth[np.clip(index + 1, 0, last)]
+
+
 def passage_loads(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float):
     """The time [s] and load P_wr [N] at each contact step, the static load, and (setup.slope_rate, track
     model) d2w/(dx dt) at x_P at each contact step [1/s], else None."""
@@ -227,8 +243,9 @@ def passage_loads(setup: PassageSetup, surface: np.ndarray, speed_m_per_s: float
         )
         return time[setup.run_in_steps:], load[setup.run_in_steps:], setup.static_load_N, None
 
-    depth = dynamics_depth(surface, nx, setup.run_in_steps, setup.ends_seen_by_dynamics)
-    x_dyn = x_analysed + setup.dynamics_offset_m
+    depth = depth_ahead(dynamics_depth(surface, nx, setup.run_in_steps, setup.ends_seen_by_dynamics),
+                        setup.placement_m / dx)
+    x_dyn = x_analysed + setup.placement_m + setup.dynamics_offset_m
     if setup.flexibility is not None:
         fl = setup.flexibility(speed_m_per_s)
         if fl is not None:
@@ -299,7 +316,7 @@ class _WheelContact:
         self.dt = setup.step_m / speed_m_per_s
         if setup.solve_contact:
             self.rolling = TransientRolling(setup.solver, base, step_length_m=setup.step_m,
-                                            speed_m_per_s=speed_m_per_s)
+                                            speed_m_per_s=speed_m_per_s, spin_centre_x_m=setup.placement_m)
             self.dt = self.rolling.time_step
         self.lateral = None
         if setup.lateral_oscillation is not None:
@@ -360,7 +377,10 @@ class _WheelContact:
                                  f"contact solver: {error}") from None
         self.work.add(step.frictional_work_density, s)
         self.total_work += step.frictional_power_W * self.dt
-        self.total_creep_work += creep_work(self.setup.creepage if creepage is None else creepage, step.forces,
+        forces = step.forces
+        if self.setup.placement_m:  # the spin's moment about the placed contact's centre, where it turns (Eq. 6)
+            forces = {**forces, "Mz_Nm": forces["Mz_Nm"] - self.setup.placement_m * forces["Fy_N"]}
+        self.total_creep_work += creep_work(self.setup.creepage if creepage is None else creepage, forces,
                                             self.setup.step_m)
         self.slip_lengths.append(step_slip_length(self.setup.grid, step, self.setup.solver.friction))
         self.creep[s, 0] = step.forces["Fx_N"]

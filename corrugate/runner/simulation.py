@@ -40,6 +40,7 @@ from corrugate.runner.checks import check_run, contact_geometry, contact_solver,
 from corrugate.runner.direction import directed_setups, passage_directions, run_directed_passage
 from corrugate.runner.output_lock import exclusive_output
 from corrugate.runner.passage import PassageSetup, WheelsetSetup
+from corrugate.runner.placements import mean_over_placements, placed_wheelset, placement_offsets_m
 from corrugate.runner.records import PassageRecord, Wheel
 from corrugate.runner.setups import wheel_setup
 from corrugate.scenario.friction import describe_friction
@@ -127,6 +128,10 @@ class Simulation:
         self.speeds_m_per_s = scenario.speed.schedule(scenario.passages)
         self.rolling_directions = passage_directions(scenario.direction, scenario.passages)
         self._directed = directed_setups(self.setup, n, self.rolling_directions)
+        self.placement_offsets_m = placement_offsets_m(c.element_length_m, c.placements)
+        self._placed = [self._directed] + [
+            directed_setups(placed_wheelset(self.setup, offset, contact_geometry(scenario, offset)[2]), n,
+                            self.rolling_directions) for offset in self.placement_offsets_m[1:]]
 
     @property
     def wheelset_motion(self):
@@ -152,10 +157,16 @@ class Simulation:
 
     def _passage(self, k: int, surface: np.ndarray, on_step) -> PassageRecord:
         speed, sign = self.speeds_m_per_s[k], self.rolling_directions[k]
-        try:
-            results = run_directed_passage(self._directed, surface, speed, sign, on_step=on_step)
-        except PassageFailure as failure:
-            raise failure.in_passage(k + 1) from None
+        placed, K = [], len(self._placed)
+        for j, (setups, offset) in enumerate(zip(self._placed, self.placement_offsets_m)):
+            try:
+                placed.append(run_directed_passage(setups, surface, speed, sign, on_step=placement_steps(on_step, j, K)))
+            except PassageFailure as failure:
+                if K > 1:
+                    failure = PassageFailure(failure.position_m, f"contact placement {j + 1} of {K} (the contact "
+                                             f"{offset * 1e3:.4g} mm ahead of the window's centre): {failure.cause}")
+                raise failure.in_passage(k + 1) from None
+        results = mean_over_placements(placed)
         wear = np.stack([r.wear_m for r in results])
         after = surface + rail_wear(self.wheels, wear)
         dt = self.setup.step_m / speed
@@ -187,6 +198,13 @@ class Simulation:
                  "dynamics_parameters": s.dynamics_params.as_dict() if s.dynamics_params is not None else {},
                  **({} if s.dynamics_params is None else {"rail_beam": rail_beam_attributes(s)})}
                 for w, s in zip(self.wheels, self.setup.wheels)]
+
+
+def placement_steps(on_step, j: int, placements: int):
+    """The progress callback of placement j (0-based) of K: one bar over the K passages, in the passage's steps."""
+    if on_step is None or placements == 1:
+        return on_step
+    return lambda s, n: on_step(min(n, (j * n + s) // placements), n)
 
 
 def _axle_wheels(scenario, rails: tuple, solver_of) -> tuple[tuple, tuple]:
@@ -366,6 +384,7 @@ def run_attributes(simulation: Simulation, command_line: str) -> dict:
         "wear_scale": float(scenario.wear.scale),
         "elements_x": int(simulation.setup.grid.nx),
         "run_in_length_m": float(scenario.rail.run_in_length_m),
+        "contact_placements": int(scenario.contact.placements),
     }
     if simulation.wheelset_motion is not None:
         attrs["wheelset"] = json.dumps(simulation.wheelset_motion.attributes())

@@ -149,6 +149,10 @@ MAX_CONTACT_ELEMENTS = 10_000
 #: grid.nx/ny): at least 3, so that a contact area has an interior and an edge row on each side (the
 #: solver's check that the area stays off the grid's edge needs them), at most as many as leave 3 the other way
 ContactElementCount = Annotated[Integer, Field(ge=3, le=MAX_CONTACT_ELEMENTS // 3)]
+#: the most placements of the contact on its grid (contact.placements): each is a whole passage more, and
+#: 16 on the paper's 0.8 mm grid already put the placement's error below the grid's (docs/contact.md)
+MAX_CONTACT_PLACEMENTS = 64
+ContactPlacements = Annotated[Integer, Field(ge=1, le=MAX_CONTACT_PLACEMENTS)]
 #: the most passages a scenario may ask for (each takes seconds to minutes; `wear.scale` stands for more)
 MAX_PASSAGES = 1_000_000
 #: the most cells along the analysed rail (400 m in 0.8 mm cells; the paper's rail is 2 m)

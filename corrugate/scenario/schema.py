@@ -33,7 +33,7 @@ from pydantic import BaseModel, BeforeValidator, Field, ValidationError, model_v
 from corrugate.physics.dynamics.rail_beam import CHN60, RAIL_SECTIONS, RailBeam, section_parameters
 from corrugate.scenario import paper
 from corrugate.scenario.bounds import (AXLE_LOAD_RANGE_T, AmplitudeRatio, AxleTorsionalDamping,
-    AxleTorsionalStiffness, ContactAngleDeg, ContactElementCount, CreepageRatio,
+    AxleTorsionalStiffness, ContactAngleDeg, ContactElementCount, ContactPlacements, CreepageRatio,
     CurveRadiusM, ElementSizeM, FieldProblem, Float, HalfDistanceL0M, INPUT_MODEL_CONFIG, Integer,
     HighestModeHz, InitialTwistRate, MAX_CONTACT_ELEMENTS, MAX_PASSAGES, MAX_SPEED_M_PER_S, MIN_SPEED_M_PER_S, NonNegativeFloat,
     PoissonRatio, PositiveFloat, RadiusM, RailAreaM2, RailHeadHeightM, RailSecondMomentM4, ShearCoefficient,
@@ -246,6 +246,12 @@ class Contact(_Model):
         "picked from the static load, creepages and friction (runner/converged_run.py), and the wear, frictional "
         "and creep work and power ratio are the extrapolated 2 Q(dx/2) - Q(dx) (docs/contact.md, Converged "
         "passages)")
+    placements: ContactPlacements = Field(
+        default=1, description="K >= 1: every passage is the mean of K passages with the contact's centre at "
+        "k dx / K (k = 0 .. K - 1) from the window's centre, the track model's contact point moved with it "
+        "(runner/placements.py); 1 (default) is the paper's. A growth rate on a fixed grid follows where the "
+        "contact's trailing edge falls in its element; its mean over placements converges (docs/contact.md, "
+        "The contact edge's placement)")
 
     @model_validator(mode="after")
     def _influence_matrix_fits(self) -> Contact:

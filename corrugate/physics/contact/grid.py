@@ -110,10 +110,11 @@ class Creepage:
     lateral: float = 0.0
     spin: float = 0.0
 
-    def rigid_slip(self, grid: ContactGrid, step_length: float) -> np.ndarray:
-        """W of Eq. (6) over one rolling step [m]: shape (2, ny, nx)."""
+    def rigid_slip(self, grid: ContactGrid, step_length: float, spin_centre_x_m: float = 0.0) -> np.ndarray:
+        """W of Eq. (6) over one rolling step [m]: shape (2, ny, nx); the spin turns about the contact's
+        reference point x = `spin_centre_x_m` (0: the grid's centre; a placed contact's centre otherwise)."""
         X, Y = grid.mesh()
         return np.stack(
             [(self.longitudinal - self.spin * Y) * step_length,
-             (self.lateral + self.spin * X) * step_length]
+             (self.lateral + self.spin * (X - spin_centre_x_m)) * step_length]
         )

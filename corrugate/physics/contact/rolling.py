@@ -21,10 +21,11 @@ from corrugate.physics.contact.solution import NormalSolution, work_and_forces
 from corrugate.physics.contact.solver import ContactSolver
 
 
-def quadratic_gap(grid: ContactGrid, A_per_m: float, B_per_m: float) -> np.ndarray:
-    """Undeformed gap h = A x^2 + B y^2 [m] at the element centres (A = 1/(2 R_x), B = 1/(2 R_y))."""
+def quadratic_gap(grid: ContactGrid, A_per_m: float, B_per_m: float, centre_x_m: float = 0.0) -> np.ndarray:
+    """Undeformed gap h = A (x - x0)^2 + B y^2 [m] at the element centres (A = 1/(2 R_x), B = 1/(2 R_y)),
+    its minimum at x0 = `centre_x_m` along the rolling direction (0: the grid's centre)."""
     X, Y = grid.mesh()
-    return A_per_m * X**2 + B_per_m * Y**2
+    return A_per_m * (X - centre_x_m)**2 + B_per_m * Y**2
 
 
 _blas_limited = False
@@ -74,8 +75,11 @@ class RollingStep:
 class TransientRolling:
     """A wheel rolling over the rail step by step with a given solver and creepage."""
 
-    def __init__(self, solver: ContactSolver, creepage: Creepage, step_length_m: float, speed_m_per_s: float):
+    def __init__(self, solver: ContactSolver, creepage: Creepage, step_length_m: float, speed_m_per_s: float,
+                 spin_centre_x_m: float = 0.0):
+        """`spin_centre_x_m`: the contact's reference point along x about which the spin turns (Eq. 6)."""
         self.solver = solver
+        self.spin_centre_x_m = spin_centre_x_m
         self.grid = solver.grid
         self.creepage = creepage
         self.step_length = step_length_m
@@ -83,7 +87,7 @@ class TransientRolling:
         self.speed = speed_m_per_s
         self.traction: np.ndarray | None = None
         self._normal: NormalSolution | None = None  # the normal solution of the last step (for repeat)
-        self._rigid_slip = creepage.rigid_slip(self.grid, step_length_m)
+        self._rigid_slip = creepage.rigid_slip(self.grid, step_length_m, spin_centre_x_m)
 
     def reset(self) -> None:
         """Start afresh from zero traction: forget the tangential state and the solver's warm starts."""
@@ -100,7 +104,7 @@ class TransientRolling:
             slip = self._rigid_slip.copy()
             slip[0] += (creepage.longitudinal - base.longitudinal) * self.step_length
             return slip
-        return creepage.rigid_slip(self.grid, self.step_length)
+        return creepage.rigid_slip(self.grid, self.step_length, self.spin_centre_x_m)
 
     def _record(self, normal, tangential) -> RollingStep:
         work, resultants, work_sum = work_and_forces(self.grid, normal.pressure, tangential.traction, tangential.slip)
