@@ -187,6 +187,7 @@ def measure(scenario_path, speeds_m_per_s, wavelengths_m, grids, lengths_m, work
                 half = growth_of(result.ratio_half_probe) if "amplitude" in checks else None
                 entries.append({"grid_mm": grid, "elements_x": scenario.contact.elements_x, "settings": settings or {},
                                 "element_length_m": scenario.contact.element_length_m,
+                                "placements": scenario.contact.placements,
                                 "run_in_length_m": scenario.rail.run_in_length_m,
                                 "elements_y": scenario.contact.elements_y, "analysed_length_m": length,
                                 "probe_amplitude_m": DEFAULT_PROBE_AMPLITUDE_M, "summary": result.summary(),
@@ -263,8 +264,10 @@ def table_lines(entry: dict) -> list[str]:
 def grid_label(entry: dict) -> str:
     """An entry's grid: "0.4 mm (42 x 21)", or for a Richardson pair (a "converged" rung) the explicit grid it
     was picked from, "pair from 0.8 mm (21 x 21)" (the pair's coarse member is that grid where the contact's
-    slip zone allows, docs/contact.md, Converged passages)."""
-    grid, cells = entry["grid_mm"], f"({entry['elements_x']} x {entry['elements_y']})"
+    slip zone allows, docs/contact.md, Converged passages); with contact.placements K > 1 ", K placements"."""
+    placements = entry.get("placements", entry.get("settings", {}).get("contact.placements", 1))
+    cells = f"({entry['elements_x']} x {entry['elements_y']}{'' if placements == 1 else f', {placements} placements'})"
+    grid = entry["grid_mm"]
     if is_pair(grid):
         dx = entry.get("element_length_m")
         return f"pair from {1e3 * dx:g} mm {cells}" if dx else f"{grid} {cells}"

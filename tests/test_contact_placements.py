@@ -118,3 +118,24 @@ def test_a_bad_number_of_placements_is_refused_naming_the_field(tmp_path, value,
     result = CliRunner().invoke(app, ["validate", str(scenario)])
     line = one_line_error(result, "contact.placements")
     assert problem in line
+
+
+@pytest.mark.long
+@pytest.mark.slow
+def test_the_tangent_points_growth_rate_averaged_over_placements_does_not_depend_on_the_grid(client):
+    # Issue 23's tangent point (prescribed xi = -3.4747e-4, 60 km/h, 18.2 mm, 0.15 m; paper/converged_growth).
+    # On one placement the rate is the placement's: +1.76e-4 on 0.8 mm and -9.6e-5 on 0.4 mm (docs/contact.md,
+    # measured by a benchmark that moved the gap by hand). Averaged over placements (16 on 0.8 mm, 8 on
+    # 0.4 mm) both grids must give the same rate within 0.5e-5 per passage (the quadrature's error, the K / 2
+    # against K difference measured there), and it levels. About 1 min of one core.
+    from corrugate.analysis.growth_estimate import growth_of
+    from corrugate.studies.growth import growth_map
+    from paper.converged_growth import SPEED_M_PER_S, WAVELENGTHS_M, scenario
+
+    rates = {}
+    for grid, K in (("0.8", 1), ("0.8", 16), ("0.4", 8)):
+        result = growth_map(scenario(grid, 0.15, K), [SPEED_M_PER_S], [WAVELENGTHS_M[0]], client, checks=())
+        rates[grid, K] = float(np.ravel(growth_of(result.ratio))[0])
+    assert rates["0.8", 1] > 1e-4  # the runner's placement: the grid artifact of issue 23
+    assert rates["0.8", 16] < 0 and rates["0.4", 8] < 0
+    assert abs(rates["0.8", 16] - rates["0.4", 8]) < 0.5e-5, rates
