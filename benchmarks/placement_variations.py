@@ -30,10 +30,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from corrugate.analysis.growth_estimate import growth_of, verdicts  # noqa: E402
 from corrugate.runner import simulation as simulation_module  # noqa: E402
 from corrugate.runner.placements import placed_wheelset  # noqa: E402
-from corrugate.scenario.loading import scenario_from_dict  # noqa: E402
+from corrugate.scenario.loading import load_scenario, scenario_from_dict  # noqa: E402
 from corrugate.studies.growth import DEFAULT_PROBE_AMPLITUDE_M, map_of_passages, plan_tasks, run_task  # noqa: E402
 from paper.converged_growth import PAPER_DX_M, PATCH_ELEMENTS, TANGENT_XI, WAVELENGTHS_M  # noqa: E402
-from paper.grid_ladder import on_grid  # noqa: E402
+from paper.grid_ladder import ROOT, on_grid, with_settings  # noqa: E402
 
 
 def scenario(grid: str, length_m: float, placements: int, wear_scale: float):
@@ -48,6 +48,15 @@ def scenario(grid: str, length_m: float, placements: int, wear_scale: float):
     data = on_grid(data, grid, PAPER_DX_M, PATCH_ELEMENTS, length_m)
     data["name"] = f"tangent_prescribed_{grid}"
     return scenario_from_dict(data)
+
+
+def sec41_scenario(grid: str, length_m: float, placements: int, run_in_m: float = 0.3):
+    """The Sec. 4.1 levelling point of paper.grid_ladder's sec4_1_levelling_80kmh (configs/growth/
+    sec4_1_track.yaml, Eq. (2)'s creepages) on `grid` with contact.placements and the run-in set."""
+    base = load_scenario(ROOT / "configs" / "growth" / "sec4_1_track.yaml")
+    data = with_settings(base.canonical(), {"rail.run_in_length_m": run_in_m, "contact.placements": placements})
+    return scenario_from_dict(on_grid(data, grid, base.contact.element_length_m, base.contact.elements_x, length_m),
+                              base_dir=base._base_dir)
 
 
 def shift_placements(fraction: float) -> None:
@@ -101,6 +110,9 @@ def load_response(speed_m_per_s: float, wavelength_m: float) -> complex:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--case", choices=("tangent", "sec41"), default="tangent",
+                        help="sec41: paper.grid_ladder's sec4_1_levelling_80kmh (give --speed-kmh 80 --length-m 0.6 "
+                             "--wavelength-m 0.08192; --wear-scale is the scenario's)")
     parser.add_argument("--grid", default="0.8", help="the element length along x [mm]")
     parser.add_argument("--placements", type=int, default=16)
     parser.add_argument("--shift-fraction", type=float, default=None,
@@ -120,7 +132,8 @@ def main() -> None:
         return
     if args.shift_fraction is not None:
         shift_placements(args.shift_fraction)
-    built = scenario(args.grid, args.length_m, args.placements, args.wear_scale)
+    built = (scenario(args.grid, args.length_m, args.placements, args.wear_scale) if args.case == "tangent" else
+             sec41_scenario(args.grid, args.length_m, args.placements))
     speed = args.speed_kmh / 3.6
     checks = () if args.no_half_probe else ("amplitude",)
     wall = time.perf_counter()
@@ -131,7 +144,7 @@ def main() -> None:
     half = float(growth_of(result.ratio_half_probe)[0, 0]) if checks else math.nan
     whole = float(growth_of(result.ratio_whole_interior)[0, 0])
     verdict = verdicts(growth_of(result.ratio), result.reasons)[0][0]
-    print(f"grid={args.grid} K={args.placements} shift={args.shift_fraction} speed_kmh={args.speed_kmh:g} "
+    print(f"{args.case} grid={args.grid} K={args.placements} shift={args.shift_fraction} speed_kmh={args.speed_kmh:g} "
           f"length_m={args.length_m:g} wear_scale={args.wear_scale:g} wavelength_mm={1e3 * args.wavelength_m:.4g} "
           f"| b0 {growth:+.4e} | b0/2 {half:+.4e} | whole {whole:+.4e} | settled from "
           f"{float(result.settled_start_m[0, 0]):.4g} m | {verdict} | H {complex(result.ratio[0, 0]):.4e} "
