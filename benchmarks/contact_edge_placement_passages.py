@@ -6,7 +6,8 @@ explicit grid over 0.15 m, with the static gap's centre moved by s along x in ev
     python benchmarks/contact_edge_placement_passages.py [--grid 0.8] [--shifts-mm 0 0.1 ... 0.7]
         [--length-m 0.15] [--wavelength-m 0.0182] [--probe-amplitude-m 5e-7] [--move-track-point]
 
-The runner has no option for the placement: this measurement replaces `contact_geometry` (runner/checks.py, the
+This measures single placements (the runner's contact.placements averages K of them, with the spin's centre
+and the sleepers moved too): it replaces `contact_geometry` (runner/checks.py, the
 quadratic gap A x^2 + B y^2 of the scenario's contact) by A (x - s)^2 + B y^2 in this process and in the map's
 one worker (dask's Client.run, a new worker for each s). By default the track model's contact point is not
 moved with it: the load's part of the wear is then laid s downstream of where a consistent model lays it, a
@@ -40,30 +41,25 @@ WAVELENGTH_M = 0.015 * 20 ** (2 / 31)  # 18.2 mm, the tangent maps' axis (paper/
 def place_contact(shift_m: float, track_point_shift_cells: float = 0.0) -> float:
     """Make the runner build every passage's static gap with its centre at x = shift_m (this process only),
     and with track_point_shift_cells > 0 the track model's irregularity input taken that many cells ahead of
-    the window's centre (linear interpolation between the steps' centre-line depths): the contact point of
-    the dynamics moved with the gap."""
+    the window's centre: the contact point of the dynamics moved with the gap. The runner's own pieces do it
+    (runner.checks.contact_geometry's centre, runner.passage.depth_ahead); unlike the runner's
+    contact.placements this moves neither the spin's centre nor the track model's place among the sleepers
+    (docs/contact.md, Placements in the runner): a measurement of single placements, kept as measured."""
     import corrugate.runner.checks as checks
     import corrugate.runner.passage as passage
     import corrugate.runner.simulation as simulation
-    from corrugate.physics.contact import ContactGrid, Material
 
     original_depth = getattr(passage, "_unshifted_dynamics_depth", passage.dynamics_depth)
     passage._unshifted_dynamics_depth = original_depth
-    whole, part = divmod(track_point_shift_cells, 1.0)
+    original_geometry = getattr(checks, "_unshifted_contact_geometry", checks.contact_geometry)
+    checks._unshifted_contact_geometry = original_geometry
 
     def shifted_depth(*args, **kwargs):
-        depth = original_depth(*args, **kwargs)
-        index = np.arange(depth.size) + int(whole)
-        ahead = depth[np.clip(index, 0, depth.size - 1)]
-        return (1.0 - part) * ahead + part * depth[np.clip(index + 1, 0, depth.size - 1)]
+        return passage.depth_ahead(original_depth(*args, **kwargs), track_point_shift_cells)
     passage.dynamics_depth = shifted_depth if track_point_shift_cells > 0.0 else original_depth
 
-    def shifted_geometry(scn):
-        c = scn.contact
-        grid = ContactGrid(nx=c.elements_x, ny=c.elements_y, dx=c.element_length_m, dy=c.element_width_m)
-        X, Y = grid.mesh()
-        gap = (X - shift_m) ** 2 / (2.0 * c.wheel_radius_m) + Y**2 / (2.0 * c.rail_crown_radius_m)
-        return grid, Material(shear_modulus=c.shear_modulus_Pa, poisson=c.poisson), gap
+    def shifted_geometry(scn, centre_x_m: float = 0.0):
+        return original_geometry(scn, shift_m + centre_x_m)
     checks.contact_geometry = shifted_geometry
     simulation.contact_geometry = shifted_geometry
     return shift_m
